@@ -1,0 +1,95 @@
+# Copyright 2026 The OMU Authors
+# SPDX-License-Identifier: Apache-2.0
+cmake_minimum_required(VERSION 3.16)
+# C is enabled because PCL's VTK dependency needs it at configure time.
+project(omu VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT})
+find_package(octomap REQUIRED)
+find_package(GTest REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+
+# Verilated models run single-threaded: --threads 2 is far slower on 2 cores.
+set(VL_THREADS 1 CACHE STRING "Verilator model threads")
+
+# ---------------------------------------------------------------------------------------------
+# The RTL file list (rtl/omu.f) is the one source of truth for lint, synthesis and simulation.
+# ---------------------------------------------------------------------------------------------
+set(OMU_RTL_SOURCES "")
+set(OMU_RTL_INCDIRS "")
+file(STRINGS ${CMAKE_SOURCE_DIR}/rtl/omu.f _omu_f)
+foreach(_line IN LISTS _omu_f)
+  string(STRIP "${_line}" _line)
+  if(_line STREQUAL "" OR _line MATCHES "^//")
+    continue()
+  endif()
+  if(_line MATCHES "^\\+incdir\\+(.*)$")
+    list(APPEND OMU_RTL_INCDIRS ${CMAKE_SOURCE_DIR}/${CMAKE_MATCH_1})
+  else()
+    list(APPEND OMU_RTL_SOURCES ${CMAKE_SOURCE_DIR}/${_line})
+  endif()
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/omu.f)
+
+# omu_verilate(<target> TOP <module> [PREFIX <Vname>] [ARGS <verilator args>...])
+# Verilates <module> from the file list into <target>, with assertions and FST tracing.
+function(omu_verilate target)
+  cmake_parse_arguments(OV "" "TOP;PREFIX" "ARGS" ${ARGN})
+  if(NOT OV_PREFIX)
+    set(OV_PREFIX V${OV_TOP})
+  endif()
+  verilate(${target}
+    TOP_MODULE ${OV_TOP}
+    PREFIX ${OV_PREFIX}
+    SOURCES ${CMAKE_SOURCE_DIR}/lint/omu.vlt ${OMU_RTL_SOURCES}
+    INCLUDE_DIRS ${OMU_RTL_INCDIRS}
+    TRACE_FST
+    THREADS ${VL_THREADS}
+    DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${target}_vl
+    VERILATOR_ARGS --assert -Wall --x-assign unique --x-initial unique ${OV_ARGS})
+endfunction()
+
+# ---------------------------------------------------------------------------------------------
+# harness/: simulation support, C++ models, OctoMap reference helpers
+# ---------------------------------------------------------------------------------------------
+add_subdirectory(harness)
+
+# ---------------------------------------------------------------------------------------------
+# verif/: GoogleTest testbenches under ctest
+# ---------------------------------------------------------------------------------------------
+enable_testing()
+include(GoogleTest)
+
+# omu_add_tb(<name> TOP <module> SOURCES <cpp...> [ARGS <verilator args>] [LIBS <libs>])
+# One verilated model per test executable (each carries its own Verilator runtime).
+function(omu_add_tb name)
+  cmake_parse_arguments(TB "" "TOP;TIMEOUT" "SOURCES;ARGS;LIBS" ${ARGN})
+  add_executable(${name} ${TB_SOURCES})
+  target_link_libraries(${name} PRIVATE omu_sim GTest::gtest GTest::gtest_main ${TB_LIBS})
+  omu_verilate(${name} TOP ${TB_TOP} PREFIX V${TB_TOP} ARGS ${TB_ARGS})
+  if(NOT TB_TIMEOUT)
+    set(TB_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+    PROPERTIES TIMEOUT ${TB_TIMEOUT} ENVIRONMENT "OMU_DATA=${OMU_DATA_DIR}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+set(OMU_DATA_DIR ${CMAKE_SOURCE_DIR}/../shared/data CACHE PATH "Directory with the shared real datasets")
+
+add_subdirectory(verif)

@@ -1,0 +1,16 @@
+# Copyright 2026 The OMU Authors
+# SPDX-License-Identifier: Apache-2.0
+
+# omu_sim: what every testbench links: the Dut<> template, the event log (DPI), test helpers.
+add_library(omu_sim STATIC src/events.cpp src/test_util.cpp)
+target_include_directories(omu_sim PUBLIC include ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
+target_link_libraries(omu_sim PUBLIC GTest::gtest)
+
+# omu_model: bit-exact C++ models of the RTL (no Verilator, no OctoMap).
+add_library(omu_model STATIC src/pe_model.cpp)
+target_include_directories(omu_model PUBLIC include)
+
+# omu_ref: OctoMap reference helpers (key streams from real scans, tree comparison).
+add_library(omu_ref STATIC src/octomap_ref.cpp)
+target_include_directories(omu_ref PUBLIC include ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(omu_ref PUBLIC omu_model ${OCTOMAP_LIBRARIES} fmt::fmt)

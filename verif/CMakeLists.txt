@@ -1,0 +1,4 @@
+# Copyright 2026 The OMU Authors
+# SPDX-License-Identifier: Apache-2.0
+add_subdirectory(prim)
+add_subdirectory(pe)

@@ -1,0 +1,11 @@
+# Copyright 2026 The OMU Authors
+# SPDX-License-Identifier: Apache-2.0
+
+# The PE against its C++ model and OctoMap, 16384 rows per bank (room for the busiest
+# octant of the real scans in ray semantics).
+omu_add_tb(test_pe TOP omu_pe
+  SOURCES test_pe.cpp
+  ARGS -GRows=16384
+  LIBS omu_model)
+target_compile_definitions(test_pe PRIVATE OMU_PE_ROWS=16384)
+target_include_directories(test_pe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
