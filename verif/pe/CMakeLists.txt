@@ -9,3 +9,11 @@ omu_add_tb(test_pe TOP omu_pe
   LIBS omu_model)
 target_compile_definitions(test_pe PRIVATE OMU_PE_ROWS=16384)
 target_include_directories(test_pe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The PE with a tiny memory: memory-full behaviour and row reuse.
+omu_add_tb(test_pe_memfull TOP omu_pe
+  SOURCES test_pe_memfull.cpp
+  ARGS -GRows=64
+  LIBS omu_model)
+target_compile_definitions(test_pe_memfull PRIVATE OMU_PE_ROWS=64)
+target_include_directories(test_pe_memfull PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
