@@ -1,4 +1,5 @@
 # Copyright 2026 The OMU Authors
 # SPDX-License-Identifier: Apache-2.0
 add_subdirectory(prim)
+add_subdirectory(ref)
 add_subdirectory(pe)

@@ -4,10 +4,10 @@
 # The PE against its C++ model and OctoMap, 16384 rows per bank (room for the busiest
 # octant of the real scans in ray semantics).
 omu_add_tb(test_pe TOP omu_pe
-  SOURCES test_pe.cpp
+  SOURCES test_pe.cpp test_pe_octomap.cpp
   ARGS -GRows=16384
-  LIBS omu_model)
-target_compile_definitions(test_pe PRIVATE OMU_PE_ROWS=16384)
+  LIBS omu_model omu_ref)
+target_compile_definitions(test_pe PRIVATE OMU_PE_ROWS=16384 OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
 target_include_directories(test_pe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The PE with a tiny memory: memory-full behaviour and row reuse.
