@@ -9,6 +9,7 @@ target_link_libraries(omu_sim PUBLIC GTest::gtest)
 # omu_model: bit-exact C++ models of the RTL (no Verilator, no OctoMap).
 add_library(omu_model STATIC src/pe_model.cpp)
 target_include_directories(omu_model PUBLIC include)
+target_sources(omu_model PRIVATE src/core_model.cpp)
 
 # omu_ref: OctoMap reference helpers (key streams from real scans, tree comparison).
 add_library(omu_ref STATIC src/octomap_ref.cpp)

@@ -9,3 +9,4 @@ rtl/sram/omu_sram_1rw.sv
 rtl/omu_fifo.sv
 rtl/pe/omu_prune_stack.sv
 rtl/pe/omu_pe.sv
+rtl/omu_core.sv

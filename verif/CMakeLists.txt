@@ -3,3 +3,4 @@
 add_subdirectory(prim)
 add_subdirectory(ref)
 add_subdirectory(pe)
+add_subdirectory(core)

@@ -169,6 +169,42 @@ TEST_F(PeTest, ClearEmptiesTheMap) {
   pe.expect_memory_equal();
 }
 
+// The assertion macros are live in simulation: a source that withdraws a request before it
+// was accepted violates the valid/ready rule and must be caught by ReqStable_A.
+TEST_F(PeTest, HandshakeViolationIsCaught) {
+  Pe pe(dut, kRows);
+  pe.send(omu::tb::kOpUpdate, true, base_key());  // PE busy for ~20 cycles now
+  dut->req_valid_i = 1;
+  dut->req_i = 0x123;
+  dut.tick();
+  ASSERT_FALSE(dut->req_ready_o);
+  EXPECT_FALSE(dut.error());
+  dut->req_valid_i = 0;  // withdrawn while not ready
+  dut.tick();
+  dut.tick();
+  EXPECT_TRUE(dut.error()) << "ReqStable_A did not fire";
+}
+
+// The event log can be switched on and off while the simulation runs.
+TEST_F(PeTest, EventLogSwitchesAtRunTime) {
+  Pe pe(dut, kRows);
+  omu::events::set_record(false);
+  pe.update(base_key(), true);
+  pe.drain();
+  EXPECT_TRUE(omu::events::log().empty());
+  omu::events::set_record(true);
+  omu::events::set_print(true);
+  pe.update(Key{0x6000, 0x2400, 0x2800}, true);
+  pe.drain();
+  omu::events::set_print(false);
+  const auto& l = omu::events::log();
+  ASSERT_EQ(l.size(), 14u);  // a new depth-2 branch: rows for depths 2..15
+  EXPECT_EQ(l.front().kind, omu::events::Kind::kCreate);
+  EXPECT_EQ(l.front().depth, 2);
+  EXPECT_EQ(l.back().depth, 15);
+  EXPECT_NE(omu::events::to_string(l.front()).find("CREATE"), std::string::npos);
+}
+
 // Randomized streams against the model under every handshake pattern.
 class PeRandom : public ::testing::TestWithParam<Pattern> {
  protected:
