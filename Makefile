@@ -19,7 +19,7 @@ DEB_PKGS := build-essential cmake ccache python3 bzip2 \
             liboctomap-dev octomap-tools libpcl-dev libfmt-dev libgtest-dev
 
 # Top modules linted and synthesized on their own, in file-list order.
-TOPS := omu_sram_1rw omu_fifo omu_prune_stack omu_pe
+TOPS := omu_sram_1rw omu_fifo omu_regs omu_prune_stack omu_pe omu_core
 
 VERILATOR ?= verilator
 LINT_FLAGS := --lint-only -Wall --assert lint/omu.vlt -f rtl/omu.f

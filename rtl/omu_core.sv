@@ -66,7 +66,8 @@ module omu_core #(
   output logic [NumPes*RowCntW-1:0] rows_hwm_o
 );
 
-  localparam int unsigned ReqW = $bits(omu_pkg::pe_req_t);
+  localparam int unsigned ReqW = omu_pkg::PeReqW;
+  localparam int unsigned RspW = omu_pkg::PeRspW;
 
   // The partition: first-level child index of the key (the paper's octant split). A
   // different partition (e.g. deeper levels interleaved over the PEs) changes only this.
@@ -78,9 +79,9 @@ module omu_core #(
   // Scheduler
   // ---------------------------------------------------------------------------------------
   logic [NumPes-1:0] q_in_valid, q_in_ready, q_out_valid, q_out_ready;
-  omu_pkg::pe_req_t  q_out_data [NumPes];
+  logic [ReqW-1:0]   q_out_data [NumPes];   // flat: see omu_pkg::PeReqW
   logic [NumPes-1:0] pe_idle, pe_rsp_valid;
-  omu_pkg::pe_rsp_t  pe_rsp [NumPes];
+  logic [RspW-1:0]   pe_rsp [NumPes];
   logic [NumPes-1:0] stall;
   logic [2:0]        target;
   logic              is_clear, is_rsp_op;
@@ -141,6 +142,7 @@ module omu_core #(
 
   for (genvar p = 0; p < NumPes; p++) begin : gen_pe
     logic [ReqW-1:0] q_out_bits;
+    omu_pkg::pe_rsp_t pe_rsp_s;
     logic [CntW-1:0] stall_q;
 
     omu_fifo #(
@@ -161,6 +163,7 @@ module omu_core #(
       .empty_o     ()
     );
     assign q_out_data[p] = q_out_bits;
+    assign pe_rsp[p] = pe_rsp_s;
 
     omu_pe #(
       .Rows(Rows),
@@ -179,7 +182,7 @@ module omu_core #(
       .req_i         (q_out_data[p]),
       .rsp_valid_o   (pe_rsp_valid[p]),
       .rsp_ready_i   (rsp_ready_i && rsp_pe_q == 3'(p)),
-      .rsp_o         (pe_rsp[p]),
+      .rsp_o         (pe_rsp_s),
       .idle_o        (pe_idle[p]),
       .overflow_o    (overflow_o[p]),
       .err_clear_i,
@@ -234,6 +237,8 @@ module omu_core #(
   assign idle_o = (&pe_idle) && !(|q_out_valid) && !pending_q;
 
   `OMU_ASSERT_INIT(EightPes_A, NumPes == 8)
+  `OMU_ASSERT_INIT(ReqWidth_A, ReqW == $bits(omu_pkg::pe_req_t))
+  `OMU_ASSERT_INIT(RspWidth_A, RspW == $bits(omu_pkg::pe_rsp_t))
   `OMU_ASSERT(CmdStable_A, cmd_valid_i && !cmd_ready_o |=> cmd_valid_i && $stable(cmd_i))
   `OMU_ASSERT(RspStable_A, rsp_valid_o && !rsp_ready_i |=> rsp_valid_o && $stable(rsp_o))
   `OMU_ASSERT(OneResponder_A, $onehot0(pe_rsp_valid))

@@ -69,6 +69,13 @@ package omu_pkg;
     word_t      word;    // OpRead: the node word
   } pe_rsp_t;
 
+  // Widths of the request/response structs as plain numbers: Yosys 0.23 rejects $bits() of a
+  // type name, and builds unpacked arrays of packed structs one element wide, so modules
+  // that keep arrays of them use logic [PeReqW-1:0] arrays. Checked against $bits() in
+  // simulation by omu_core.
+  localparam int unsigned PeReqW = 2 + 1 + 3 * KeyW;                  // 51
+  localparam int unsigned PeRspW = 2 + 2 + DepthW + LogOddsW + WordW;  // 89
+
   // Event kinds reported to the simulation event log (omu_pe_event DPI call).
   localparam int EvPrune  = 0;
   localparam int EvExpand = 1;
