@@ -18,8 +18,10 @@ DEB_PKGS := build-essential cmake ccache python3 bzip2 \
             verilator yosys gtkwave \
             liboctomap-dev octomap-tools libpcl-dev libfmt-dev libgtest-dev
 
-# Top modules linted and synthesized on their own, in file-list order.
-TOPS := omu_sram_1rw omu_fifo omu_regs omu_prune_stack omu_pe omu_core
+# Top modules linted on their own, in file-list order; synthesized: every top whose logic is
+# not already contained in a later one (omu_top contains omu_core).
+TOPS := omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu_core omu_top
+SYNTH_TOPS ?= omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu_top
 
 VERILATOR ?= verilator
 LINT_FLAGS := --lint-only -Wall --assert lint/omu.vlt -f rtl/omu.f
@@ -55,7 +57,7 @@ lint:
 	done; echo "lint: 0 warnings ($(words $(TOPS)) tops)"
 
 synth:
-	scripts/synth.sh $(BUILD)/synth $(TOPS)
+	scripts/synth.sh $(BUILD)/synth $(SYNTH_TOPS)
 
 clean:
 	rm -rf $(BUILD)

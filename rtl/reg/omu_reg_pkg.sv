@@ -27,6 +27,7 @@ package omu_reg_pkg;
   localparam logic [AddrW-1:0] ParamsOffset             = 12'h008;  // PARAMS, ro
   localparam logic [AddrW-1:0] RowsOffset               = 12'h00c;  // ROWS, ro
   localparam logic [AddrW-1:0] QueuesOffset             = 12'h010;  // QUEUES, ro
+  localparam logic [AddrW-1:0] RootOffset               = 12'h014;  // ROOT, ro
   localparam logic [AddrW-1:0] CtrlOffset               = 12'h020;  // CTRL, wo_pulse
   localparam logic [AddrW-1:0] StatusOffset             = 12'h024;  // STATUS, ro
   localparam logic [AddrW-1:0] ErrOffset                = 12'h028;  // ERR, w1c
@@ -263,6 +264,12 @@ package omu_reg_pkg;
   } queues_hw2reg_t;
 
   typedef struct packed {
+    logic [15:0]  root_lo;               // ROOT[31:16]
+    logic         root_valid;            // ROOT[8]
+    logic [7:0]   pe_root_valid;         // ROOT[7:0]
+  } root_hw2reg_t;
+
+  typedef struct packed {
     logic [15:0]  cmd_fifo_level;        // STATUS[31:16]
     logic         rb_done;               // STATUS[8]
     logic         cmd_fifo_full;         // STATUS[5]
@@ -375,9 +382,10 @@ package omu_reg_pkg;
   localparam int unsigned PeRowsHwmHw2regW = 32;  // $bits(pe_rows_hwm_hw2reg_t)
 
   typedef struct packed {
-    params_hw2reg_t          params;            // [4606:4599]
-    rows_hw2reg_t            rows;              // [4598:4567]
-    queues_hw2reg_t          queues;            // [4566:4535]
+    params_hw2reg_t          params;            // [4631:4624]
+    rows_hw2reg_t            rows;              // [4623:4592]
+    queues_hw2reg_t          queues;            // [4591:4560]
+    root_hw2reg_t            root;              // [4559:4535]
     status_hw2reg_t          status;            // [4534:4512]
     err_hw2reg_t             err;               // [4511:4508]
     point_z_hw2reg_t         point_z;           // [4507:4507]
@@ -400,6 +408,6 @@ package omu_reg_pkg;
     logic [511:0]            pe_stall;          // [1023:512]: 8 x pe_stall_hw2reg_t, element i at [i*PeStallHw2regW +: PeStallHw2regW]
     logic [255:0]            pe_rows_used;      // [511:256]: 8 x pe_rows_used_hw2reg_t, element i at [i*PeRowsUsedHw2regW +: PeRowsUsedHw2regW]
     logic [255:0]            pe_rows_hwm;       // [255:0]: 8 x pe_rows_hwm_hw2reg_t, element i at [i*PeRowsHwmHw2regW +: PeRowsHwmHw2regW]
-  } hw2reg_t;  // 4607 bits
+  } hw2reg_t;  // 4632 bits
 
 endpackage : omu_reg_pkg

@@ -186,6 +186,8 @@ module omu_regs (
   assign rows_rval = hw2reg_i.rows.rows_per_bank;
   logic [31:0] queues_rval;
   assign queues_rval = {hw2reg_i.queues.pe_queue_depth, hw2reg_i.queues.cmd_fifo_depth};
+  logic [31:0] root_rval;
+  assign root_rval = {hw2reg_i.root.root_lo, 7'h0, hw2reg_i.root.root_valid, hw2reg_i.root.pe_root_valid};
   logic [31:0] ctrl_rval;
   assign ctrl_rval = 32'h0;
   logic [31:0] status_rval;
@@ -356,6 +358,8 @@ module omu_regs (
         reg_rdata = rows_rval;
       omu_reg_pkg::QueuesOffset:  // QUEUES
         reg_rdata = queues_rval;
+      omu_reg_pkg::RootOffset:  // ROOT
+        reg_rdata = root_rval;
       omu_reg_pkg::CtrlOffset:  // CTRL
         reg_rdata = ctrl_rval;
       omu_reg_pkg::StatusOffset:  // STATUS

@@ -72,6 +72,18 @@ inline constexpr unsigned kQueuesPeQueueDepthShift = 16;
 inline constexpr unsigned kQueuesPeQueueDepthWidth = 16;
 inline constexpr uint32_t kQueuesPeQueueDepthMask = 0xffff0000;
 
+// ROOT (0x014, ro): The tree root and the PE subtree roots. A PE's row 0, bank 0 holds its subtree root only while its pe_root_valid bit is set (map export starts here).
+inline constexpr uint32_t kRoot = 0x014;
+inline constexpr unsigned kRootPeRootValidShift = 0;
+inline constexpr unsigned kRootPeRootValidWidth = 8;
+inline constexpr uint32_t kRootPeRootValidMask = 0x000000ff;
+inline constexpr unsigned kRootRootValidShift = 8;
+inline constexpr unsigned kRootRootValidWidth = 1;
+inline constexpr uint32_t kRootRootValidMask = 0x00000100;
+inline constexpr unsigned kRootRootLoShift = 16;
+inline constexpr unsigned kRootRootLoWidth = 16;
+inline constexpr uint32_t kRootRootLoMask = 0xffff0000;
+
 // CTRL (0x020, wo_pulse): Commands. Writing 1 to a bit issues the command (a one-cycle pulse to the hardware); writing 0 does nothing; reads return 0. The register file itself (configuration, ERR) is not affected by soft_reset.
 inline constexpr uint32_t kCtrl = 0x020;
 inline constexpr uint32_t kCtrlReset = 0x00000000;
@@ -484,7 +496,7 @@ struct RegInfo {
 };
 
 inline constexpr unsigned kReg2hwBits = 494;  // $bits(omu_reg_pkg::reg2hw_t)
-inline constexpr unsigned kHw2regBits = 4607;  // $bits(omu_reg_pkg::hw2reg_t)
+inline constexpr unsigned kHw2regBits = 4632;  // $bits(omu_reg_pkg::hw2reg_t)
 
 inline constexpr FieldInfo kIdFields[] = {
     {"id", 0, 32, Access::kConst, 0x4f4d5531, -1, -1, -1, false},
@@ -495,16 +507,21 @@ inline constexpr FieldInfo kVersionFields[] = {
     {"major", 16, 8, Access::kConst, 0x0, -1, -1, -1, false},
 };
 inline constexpr FieldInfo kParamsFields[] = {
-    {"num_pes", 0, 8, Access::kRo, 0x0, -1, 4599, -1, false},
+    {"num_pes", 0, 8, Access::kRo, 0x0, -1, 4624, -1, false},
     {"tree_depth", 8, 8, Access::kConst, 0x10, -1, -1, -1, false},
     {"logodds_frac", 16, 8, Access::kConst, 0xc, -1, -1, -1, false},
 };
 inline constexpr FieldInfo kRowsFields[] = {
-    {"rows_per_bank", 0, 32, Access::kRo, 0x0, -1, 4567, -1, false},
+    {"rows_per_bank", 0, 32, Access::kRo, 0x0, -1, 4592, -1, false},
 };
 inline constexpr FieldInfo kQueuesFields[] = {
-    {"cmd_fifo_depth", 0, 16, Access::kRo, 0x0, -1, 4535, -1, false},
-    {"pe_queue_depth", 16, 16, Access::kRo, 0x0, -1, 4551, -1, false},
+    {"cmd_fifo_depth", 0, 16, Access::kRo, 0x0, -1, 4560, -1, false},
+    {"pe_queue_depth", 16, 16, Access::kRo, 0x0, -1, 4576, -1, false},
+};
+inline constexpr FieldInfo kRootFields[] = {
+    {"pe_root_valid", 0, 8, Access::kRo, 0x0, -1, 4535, -1, false},
+    {"root_valid", 8, 1, Access::kRo, 0x0, -1, 4543, -1, false},
+    {"root_lo", 16, 16, Access::kRo, 0x0, -1, 4544, -1, false},
 };
 inline constexpr FieldInfo kCtrlFields[] = {
     {"soft_reset", 0, 1, Access::kWoPulse, 0x0, 490, -1, -1, false},
@@ -650,6 +667,7 @@ inline constexpr RegInfo kRegisters[] = {
     {"PARAMS", 0x008, 32, 1, 4, false, kParamsFields, 3, -1, -1, -1, 0, nullptr},
     {"ROWS", 0x00c, 32, 1, 4, false, kRowsFields, 1, -1, -1, -1, 0, nullptr},
     {"QUEUES", 0x010, 32, 1, 4, false, kQueuesFields, 2, -1, -1, -1, 0, nullptr},
+    {"ROOT", 0x014, 32, 1, 4, false, kRootFields, 3, -1, -1, -1, 0, nullptr},
     {"CTRL", 0x020, 32, 1, 4, true, kCtrlFields, 4, -1, -1, -1, 0, nullptr},
     {"STATUS", 0x024, 32, 1, 4, false, kStatusFields, 8, -1, -1, -1, 0, nullptr},
     {"ERR", 0x028, 32, 1, 4, true, kErrFields, 5, -1, -1, -1, 0, nullptr},

@@ -1,0 +1,149 @@
+// Copyright 2026 The OMU Authors
+// SPDX-License-Identifier: Apache-2.0
+//
+// omu_ray_fdiv: IEEE-754 binary32 division y = a / b, round to nearest even, sequential:
+// restoring division, one quotient bit per cycle (27 bits: 24 + guard + 2), then one rounding
+// step (omu_ray_fround) with the remainder as sticky bit. As sf::div in the C++ model.
+// Special values (NaN, 0/0, Inf/Inf -> 0x7fc00000; x/0, Inf/x -> Inf; 0/x, x/Inf -> 0) and
+// subnormal operands (normalized first) are handled.
+//
+// Handshake: start_i (one cycle, while !busy_o) loads a_i/b_i; busy_o stays high until the
+// result is in y_o, which then holds until the next start_i. busy_o is high for 28 cycles
+// after start_i (27 quotient bits, 1 rounding step) for finite non-zero operands; special
+// values are ready after the start_i edge (busy_o stays low).
+`include "omu_assert.svh"
+
+module omu_ray_fdiv (
+  input  logic        clk_i,
+  input  logic        rst_ni,
+  input  logic        start_i,
+  input  logic [31:0] a_i,
+  input  logic [31:0] b_i,
+  output logic        busy_o,
+  output logic [31:0] y_o
+);
+
+  localparam logic [31:0] QNaN = 32'h7fc00000;
+  localparam int unsigned QuoBits = 27;
+
+  // Operand decode (combinational, from the inputs at start_i)
+  logic        s, a_nan, b_nan, a_inf, b_inf, a_zero, b_zero;
+  logic [23:0] ma, mb;
+  logic [4:0]  lza, lzb;
+  logic signed [11:0] qa, qb;
+
+  always_comb begin
+    s      = a_i[31] ^ b_i[31];
+    a_nan  = (a_i[30:23] == 8'hff) && (a_i[22:0] != '0);
+    b_nan  = (b_i[30:23] == 8'hff) && (b_i[22:0] != '0);
+    a_inf  = (a_i[30:0] == 31'h7f800000);
+    b_inf  = (b_i[30:0] == 31'h7f800000);
+    a_zero = (a_i[30:0] == '0);
+    b_zero = (b_i[30:0] == '0);
+    lza = '0;
+    lzb = '0;
+    for (int k = 0; k < 23; k++) begin
+      if (a_i[k]) lza = 5'(22 - k);  // leading zeros of a subnormal fraction, minus 1
+      if (b_i[k]) lzb = 5'(22 - k);
+    end
+    if (a_i[30:23] != '0) begin
+      ma = {1'b1, a_i[22:0]};
+      qa = $signed({4'b0, a_i[30:23]}) - 12'sd150;
+    end else begin
+      ma = {a_i[22:0], 1'b0} << lza;
+      qa = -12'sd150 - $signed({7'b0, lza});
+    end
+    if (b_i[30:23] != '0) begin
+      mb = {1'b1, b_i[22:0]};
+      qb = $signed({4'b0, b_i[30:23]}) - 12'sd150;
+    end else begin
+      mb = {b_i[22:0], 1'b0} << lzb;
+      qb = -12'sd150 - $signed({7'b0, lzb});
+    end
+  end
+
+  // Iteration state
+  logic        busy_d, busy_q;
+  logic [4:0]  cnt_d, cnt_q;
+  logic [24:0] rem_d, rem_q;   // < 2 * divisor
+  logic [23:0] div_d, div_q;
+  logic [QuoBits-1:0] quo_d, quo_q;
+  logic        sign_d, sign_q;
+  logic signed [11:0] qexp_d, qexp_q;
+  logic [31:0] y_d, y_q;
+  logic [31:0] rounded;
+  logic        bit_q;
+
+  assign bit_q = rem_q >= {1'b0, div_q};
+
+  omu_ray_fround u_round (
+    .sign_i (sign_q),
+    .q_i    (qexp_q),
+    .w_i    ({36'b0, quo_q, rem_q != '0}),
+    .y_o    (rounded)
+  );
+
+  always_comb begin
+    busy_d = busy_q;
+    cnt_d  = cnt_q;
+    rem_d  = rem_q;
+    div_d  = div_q;
+    quo_d  = quo_q;
+    sign_d = sign_q;
+    qexp_d = qexp_q;
+    y_d    = y_q;
+    if (start_i) begin
+      sign_d = s;
+      if (a_nan || b_nan || (a_inf && b_inf) || (a_zero && b_zero)) begin
+        y_d = QNaN;
+      end else if (a_inf || b_zero) begin
+        y_d = {s, 31'h7f800000};
+      end else if (b_inf || a_zero) begin
+        y_d = {s, 31'b0};
+      end else begin
+        busy_d = 1'b1;
+        cnt_d  = 5'(QuoBits);
+        rem_d  = {1'b0, ma};
+        div_d  = mb;
+        quo_d  = '0;
+        qexp_d = qa - qb - 12'sd27;
+      end
+    end else if (busy_q) begin
+      if (cnt_q != '0) begin
+        quo_d = {quo_q[QuoBits-2:0], bit_q};
+        rem_d = (bit_q ? rem_q - {1'b0, div_q} : rem_q) << 1;
+        cnt_d = cnt_q - 5'd1;
+      end else begin
+        y_d    = rounded;
+        busy_d = 1'b0;
+      end
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      busy_q <= 1'b0;
+      cnt_q  <= '0;
+      y_q    <= '0;
+    end else begin
+      busy_q <= busy_d;
+      cnt_q  <= cnt_d;
+      y_q    <= y_d;
+    end
+  end
+
+  // Datapath: no reset needed.
+  always_ff @(posedge clk_i) begin
+    rem_q  <= rem_d;
+    div_q  <= div_d;
+    quo_q  <= quo_d;
+    sign_q <= sign_d;
+    qexp_q <= qexp_d;
+  end
+
+  assign busy_o = busy_q;
+  assign y_o    = y_q;
+
+  `OMU_ASSERT(NoStartWhileBusy_A, !(start_i && busy_q))
+
+endmodule : omu_ray_fdiv

@@ -1,0 +1,47 @@
+# Copyright 2026 The OMU Authors
+# SPDX-License-Identifier: Apache-2.0
+
+# test_ray_vs_octomap: the ray-caster model against OctoMap (plain C++, no Verilator):
+# soft-float vs the host FPU, keys vs coordToKeyChecked, max range vs OctoMap's float code,
+# millions of random rays by category and every ray of the real scans.
+add_executable(test_ray_vs_octomap test_ray_vs_octomap.cpp test_ray_model.cpp)
+target_link_libraries(test_ray_vs_octomap PRIVATE omu_model omu_ref omu_sim GTest::gtest GTest::gtest_main)
+target_include_directories(test_ray_vs_octomap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_ray_vs_octomap PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
+gtest_discover_tests(test_ray_vs_octomap
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+  PROPERTIES TIMEOUT 300 ENVIRONMENT "OMU_DATA=${OMU_DATA_DIR}"
+  DISCOVERY_TIMEOUT 60)
+
+# test_ray_caster: omu_ray_caster against its bit-exact model under the handshake matrix,
+# directed cases, reset, throughput; default parameters (FracW 20, TieRule 1).
+omu_add_tb(test_ray_caster TOP omu_ray_caster
+  SOURCES test_ray_caster.cpp
+  LIBS omu_model omu_ref)
+target_include_directories(test_ray_caster PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_ray_caster PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
+
+# The same testbench on another parameter set: FracW 16, ties to the higher axis.
+omu_add_tb(test_ray_caster_f16 TOP omu_ray_caster
+  SOURCES test_ray_caster.cpp
+  ARGS -GFracW=16 -GTieRule=0
+  LIBS omu_model omu_ref)
+target_include_directories(test_ray_caster_f16 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_ray_caster_f16 PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data"
+  OMU_RAY_FRACW=16 OMU_RAY_TIE=0)
+
+# test_ray_unit_<unit>: each float / fixed-point unit of the ray caster as its own top, against
+# the model's soft-float and the host FPU (one executable per unit, test_ray_units.cpp).
+# Entries are unit:id:suite (the id selects the unit in the source, the suite names its test).
+foreach(_entry fadd:1:RayUnitFadd fmul:2:RayUnitFmul fdiv:3:RayUnitFdiv fsqrt:4:RayUnitFsqrt
+               f2fix:5:RayUnitF2fix fle_sq:6:RayUnitFleSq)
+  string(REPLACE ":" ";" _f ${_entry})
+  list(GET _f 0 _u)
+  list(GET _f 1 _id)
+  list(GET _f 2 _suite)
+  omu_add_tb(test_ray_unit_${_u} TOP omu_ray_${_u}
+    SOURCES test_ray_units.cpp
+    LIBS omu_model)
+  target_include_directories(test_ray_unit_${_u} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_ray_unit_${_u} PRIVATE OMU_RAY_UNIT=${_id} OMU_RAY_UNIT_SUITE=${_suite})
+endforeach()

@@ -1,0 +1,167 @@
+// Copyright 2026 The OMU Authors
+// SPDX-License-Identifier: Apache-2.0
+//
+// RayDriver: drives a verilated omu_ray_caster with points (and their per-point
+// configuration) under random source idles and sink back-pressure, collects the voxel stream
+// and the outcome pulses, and mirrors every point into omu::RayCasterModel. After run(),
+// expect_equal() compares the RTL against the model bit for bit: the voxel sequence (key and
+// hit), the sequence of outcomes (ray_o / rej_nan_o / rej_range_o, one per point, in order).
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <deque>
+#include <ostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "omu/dut.h"
+#include "omu/ray_model.h"
+
+namespace omu::tb {
+
+// Handshake pattern: probability (in %) that the source inserts an idle cycle before a point,
+// and that the sink holds vox_ready_i low in a cycle.
+struct RayPattern {
+  const char* name;
+  int src_idle_pct;
+  int sink_stall_pct;
+};
+
+inline std::ostream& operator<<(std::ostream& os, const RayPattern& p) { return os << p.name; }
+
+template <class V>
+class RayDriver {
+ public:
+  RayDriver(Dut<V>& dut, RayPattern pat, uint64_t seed, unsigned frac_w, TieRule tie)
+      : dut_(dut), pat_(pat), rng_(seed), model_(frac_w, tie) {
+    dut_->pt_valid_i = 0;
+    dut_->vox_ready_i = 0;
+    set_cfg(RayConfig{});
+    dut_.reset();
+  }
+
+  struct Item {
+    RayConfig cfg;
+    RayPoint pt;
+  };
+
+  // Queues a point; the model computes its expected output now.
+  void push(const RayConfig& cfg, const RayPoint& pt) {
+    queue_.push_back(Item{cfg, pt});
+    want_results_.push_back(model_.cast(cfg, pt, &want_));
+  }
+
+  // Drives until every queued point is accepted and the output has drained (idle_o).
+  // Returns false on timeout.
+  bool run(uint64_t max_cycles = 50000000) {
+    const uint64_t start = dut_.cycle();
+    bool presenting = false;
+    unsigned idle_cycles = 0;
+    while (dut_.cycle() - start < max_cycles) {
+      if (!presenting && !queue_.empty() && !pct(pat_.src_idle_pct)) {
+        const Item& it = queue_.front();
+        set_cfg(it.cfg);
+        set_pt(it.pt);
+        dut_->pt_valid_i = 1;
+        presenting = true;
+      }
+      dut_->vox_ready_i = pct(pat_.sink_stall_pct) ? 0 : 1;
+      dut_.eval();
+      const bool pt_fire = dut_->pt_valid_i && dut_->pt_ready_o;
+      if (dut_->vox_valid_o && dut_->vox_ready_i) {
+        const uint64_t k = dut_->vox_key_o;
+        got_.push_back(RayVoxel{Key{uint16_t(k & 0xffff), uint16_t((k >> 16) & 0xffff), uint16_t(k >> 32)},
+                                dut_->vox_hit_o != 0});
+      }
+      if (dut_->ray_o) got_results_.push_back(RayResult::kCast);
+      if (dut_->rej_nan_o) got_results_.push_back(RayResult::kRejectNan);
+      if (dut_->rej_range_o) got_results_.push_back(RayResult::kRejectRange);
+      busy_cycles_ += dut_->idle_o ? 0 : 1;
+      dut_.tick();
+      if (pt_fire) {
+        queue_.pop_front();
+        presenting = false;
+        dut_->pt_valid_i = 0;
+        // Scramble the inputs after the transfer: the RTL must have sampled them.
+        RayConfig junk;
+        junk.scale = uint32_t(rng_());
+        for (uint32_t& o : junk.origin) o = uint32_t(rng_());
+        junk.max_range = uint32_t(rng_());
+        set_cfg(junk);
+        RayPoint jp;
+        for (uint32_t& p : jp.p) p = uint32_t(rng_());
+        set_pt(jp);
+      }
+      if (queue_.empty() && !presenting && dut_->idle_o) {
+        if (++idle_cycles > 2) return true;
+      } else {
+        idle_cycles = 0;
+      }
+    }
+    return false;
+  }
+
+  // Compares the RTL's voxels and outcomes with the model's. `what` names the run.
+  void expect_equal(const std::string& what) {
+    EXPECT_FALSE(dut_.error()) << what << ": an RTL assertion fired";
+    EXPECT_EQ(got_results_.size(), want_results_.size()) << what << ": outcome pulses";
+    size_t bad = 0;
+    for (size_t i = 0; i < std::min(got_results_.size(), want_results_.size()); ++i)
+      if (got_results_[i] != want_results_[i] && bad++ < 5)
+        ADD_FAILURE() << what << ": point " << i << " outcome rtl " << int(got_results_[i]) << " model "
+                      << int(want_results_[i]);
+    EXPECT_EQ(got_.size(), want_.size()) << what << ": voxel count";
+    size_t first = std::min(got_.size(), want_.size());
+    for (size_t i = 0; i < std::min(got_.size(), want_.size()); ++i)
+      if (!(got_[i] == want_[i])) {
+        first = i;
+        break;
+      }
+    if (first < std::min(got_.size(), want_.size()) || got_.size() != want_.size()) {
+      auto str = [](const RayVoxel& v) {
+        return "(" + std::to_string(v.key.x) + "," + std::to_string(v.key.y) + "," + std::to_string(v.key.z) +
+               (v.hit ? ",hit)" : ")");
+      };
+      std::string g, w;
+      for (size_t i = first; i < first + 4 && i < got_.size(); ++i) g += str(got_[i]) + " ";
+      for (size_t i = first; i < first + 4 && i < want_.size(); ++i) w += str(want_[i]) + " ";
+      ADD_FAILURE() << what << ": first voxel difference at #" << first << ": rtl " << g << " model " << w;
+    }
+  }
+
+  uint64_t voxels() const { return got_.size(); }
+  uint64_t busy_cycles() const { return busy_cycles_; }
+  const RayCounters& model_counters() const { return model_.counters(); }
+  Dut<V>& dut() { return dut_; }
+
+ private:
+  bool pct(int p) { return p > 0 && int(rng_() % 100) < p; }
+
+  void set_cfg(const RayConfig& c) {
+    dut_->cfg_scale_i = c.scale;
+    dut_->cfg_origin_x_i = c.origin[0];
+    dut_->cfg_origin_y_i = c.origin[1];
+    dut_->cfg_origin_z_i = c.origin[2];
+    dut_->cfg_max_range_i = c.max_range;
+  }
+  void set_pt(const RayPoint& p) {
+    dut_->pt_i[0] = p.p[0];
+    dut_->pt_i[1] = p.p[1];
+    dut_->pt_i[2] = p.p[2];
+  }
+
+  Dut<V>& dut_;
+  RayPattern pat_;
+  std::mt19937_64 rng_;
+  RayCasterModel model_;
+  std::deque<Item> queue_;
+  std::vector<RayVoxel> want_, got_;
+  std::vector<RayResult> want_results_, got_results_;
+  uint64_t busy_cycles_ = 0;
+};
+
+}  // namespace omu::tb

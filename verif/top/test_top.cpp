@@ -1,0 +1,210 @@
+// Copyright 2026 The OMU Authors
+// SPDX-License-Identifier: Apache-2.0
+//
+// System tests of omu_top, driven only through omu::Driver over AXI4-Lite: real scans through
+// the ray caster, scheduler and PEs against the bit-exact AccelModel and OctoMap (every leaf
+// queried through the query registers, the whole tree through the readback window), and the
+// error paths: NaN/out-of-range points, illegal addresses, back-pressure, soft reset in the
+// middle of a scan.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+
+#include "omu/omu_regs.h"
+#include "top_harness.h"
+
+using omu::Key;
+using omu::tb::TopHarness;
+
+namespace {
+
+constexpr unsigned kRows = OMU_TOP_ROWS;
+
+omu::ref::Scan load_first_scan(const std::string& path, size_t max_points = 0) {
+  auto scans = omu::ref::load_scans(path, 1);
+  omu::ref::Scan s = scans.at(0);
+  if (max_points && s.points.size() > max_points) {
+    omu::ref::Scan t;
+    t.origin = s.origin;
+    for (size_t i = 0; i < max_points; ++i) t.points.push_back(s.points[i]);
+    return t;
+  }
+  return s;
+}
+
+std::string scan_dat() { return std::string(OMU_REPO_DATA) + "/scan.dat.bz2"; }
+
+TEST(Top, IdentityAndParameters) {
+  TopHarness h(kRows);
+  const auto& info = h.drv().info();
+  EXPECT_EQ(info.num_pes, 8u);
+  EXPECT_EQ(info.rows, kRows);
+  EXPECT_EQ(info.tree_depth, 16u);
+  EXPECT_EQ(info.logodds_frac, 12u);
+  EXPECT_GT(info.cmd_fifo_depth, 0u);
+  EXPECT_TRUE(h.drv().idle());
+  EXPECT_EQ(h.drv().errors().raw, 0u);
+}
+
+// The main system test: OctoMap's scan.dat (embedded), the first points through everything.
+TEST(Top, RealScanMatchesModelAndOctomap) {
+  TopHarness h(kRows);
+  const auto s = load_first_scan(scan_dat(), 10000);
+  const uint64_t c0 = h.drv().counters().cycles;
+  h.scan(s);
+  h.drv().wait_idle();
+  const auto c = h.drv().counters();
+  const double cyc = double(c.cycles - c0);
+  std::printf("[omu] top, scan.dat first %zu points at 0.2 m (ray semantics): %llu rays, %llu voxel updates, "
+              "%.0f cycles, %.2f cycles/update; PE busy %%:",
+              s.points.size(), (unsigned long long)c.rays, (unsigned long long)c.voxel_updates, cyc,
+              cyc / double(c.voxel_updates));
+  for (unsigned p = 0; p < 8; ++p) std::printf(" %.1f", 100.0 * double(c.pe[p].busy) / cyc);
+  std::printf("; rows high-water:");
+  for (unsigned p = 0; p < 8; ++p) std::printf(" %u", c.pe[p].rows_hwm);
+  std::printf("\n");
+  ASSERT_FALSE(h.drv().errors().overflow()) << "memory full: the test needs more rows per bank";
+  h.expect_counters_equal();
+  const uint64_t q = h.expect_octomap_equal();
+  std::printf("[omu]   %llu OctoMap leaves queried through QUERY_*, all equal\n", (unsigned long long)q);
+}
+
+TEST(Top, SphericalGraphFullScan) {
+  const char* d = std::getenv("OMU_DATA");
+  if (!d) GTEST_SKIP() << "OMU_DATA unset";
+  TopHarness h(kRows);
+  h.scan(load_first_scan(std::string(d) + "/octomap/spherical_scan.graph"));
+  h.expect_counters_equal();
+  h.expect_memory_equal();
+  h.expect_octomap_equal();
+}
+
+TEST(Top, NanInfAndOutOfRangePointsAreRejected) {
+  TopHarness h(kRows);
+  h.set_origin(0.5f, 0.5f, 0.5f);
+  h.point(3.0f, 1.0f, 0.5f);
+  h.drv().wait_idle();
+  const auto before = h.drv().counters();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(h.point(nan, 1.0f, 1.0f), omu::RayResult::kRejectNan);
+  EXPECT_EQ(h.point(1.0f, -inf, 1.0f), omu::RayResult::kRejectNan);
+  EXPECT_EQ(h.point(1e5f, 1.0f, 1.0f), omu::RayResult::kRejectRange);   // key 532768 > 65535
+  EXPECT_EQ(h.point(1.0f, -7000.0f, 1.0f), omu::RayResult::kRejectRange);
+  h.drv().wait_idle();
+  const auto after = h.drv().counters();
+  EXPECT_EQ(after.points_rejected - before.points_rejected, 4u);
+  EXPECT_EQ(after.voxel_updates, before.voxel_updates);  // nothing reached the PEs
+  const auto e = h.drv().errors();
+  EXPECT_TRUE(e.point_nan());
+  EXPECT_TRUE(e.point_range());
+  h.drv().clear_errors();
+  EXPECT_EQ(h.drv().errors().raw, 0u);
+  // The map is untouched and later points still work.
+  h.point(-2.0f, 0.7f, 0.5f);
+  h.expect_counters_equal();
+  h.expect_memory_equal();
+  h.expect_octomap_equal();
+}
+
+TEST(Top, IllegalAccessesAnswerSlverrAndChangeNothing) {
+  TopHarness h(kRows);
+  auto& bus = h.bus();
+  namespace r = omu::regs;
+  const uint32_t rows = bus.read32(r::kRows);
+  bus.write32(r::kRows, 0x1234);  // read-only
+  EXPECT_EQ(bus.last_resp(), omu::AxiResp::kSlvErr);
+  EXPECT_EQ(bus.read32(r::kRows), rows);
+  bus.read32(0xFFC);  // unmapped
+  EXPECT_EQ(bus.last_resp(), omu::AxiResp::kSlvErr);
+  bus.write32(0x0FC, 1);  // reserved
+  EXPECT_EQ(bus.last_resp(), omu::AxiResp::kSlvErr);
+  bus.read32(r::kHit + 2);  // unaligned
+  EXPECT_EQ(bus.last_resp(), omu::AxiResp::kSlvErr);
+  EXPECT_TRUE(h.drv().errors().axi_error());
+  EXPECT_EQ(bus.read32(r::kHit), uint32_t(uint16_t(h.cfg().params.hit)));
+  h.drv().clear_errors();
+  EXPECT_FALSE(h.drv().errors().axi_error());
+}
+
+// Back-pressure everywhere: random AXI master stalls and orders, a command FIFO that fills
+// (points arrive faster than the PEs drain them), full per-PE queues.
+class TopBackpressure : public ::testing::TestWithParam<int> {};
+
+TEST_P(TopBackpressure, ScanUnderRandomAxiTiming) {
+  const uint64_t seed = omu::test_seed(1000 + GetParam());
+  std::printf("[seed] OMU_SEED=%llu verif/top/test_top --gtest_filter='*%s*'\n", (unsigned long long)seed,
+              omu::current_test_name().c_str());
+  omu::AxiLiteTiming t;
+  t.order = omu::AxiLiteTiming::Order::kRandom;
+  t.max_valid_delay = GetParam() % 2 ? 3 : 0;
+  t.bready_pct = GetParam() >= 2 ? 40 : 100;
+  t.rready_pct = GetParam() >= 2 ? 40 : 100;
+  t.timeout_cycles = 10000000;
+  TopHarness h(kRows, t, seed);
+  std::mt19937_64 rng(seed);
+  const auto s = load_first_scan(scan_dat(), 1500);
+  h.set_origin(0.0f, 0.0f, 0.0f);
+  for (size_t i = 0; i < s.points.size(); ++i) {
+    h.point(s.points[i].x(), s.points[i].y(), s.points[i].z());
+    if (rng() % 50 == 0)
+      h.voxel(Key{uint16_t(32768 + rng() % 64), uint16_t(32768 + rng() % 64), uint16_t(32768 + rng() % 8)},
+              rng() & 1);
+  }
+  h.expect_counters_equal();
+  h.expect_octomap_equal(2000);
+}
+
+INSTANTIATE_TEST_SUITE_P(Axi, TopBackpressure, ::testing::Values(0, 1, 2, 3));
+
+TEST(Top, SoftResetInTheMiddleOfAScan) {
+  TopHarness h(kRows);
+  const auto s = load_first_scan(scan_dat(), 600);
+  h.set_origin(0, 0, 0);
+  for (size_t i = 0; i < 300; ++i) h.drv().push_point(s.points[i].x(), s.points[i].y(), s.points[i].z());
+  ASSERT_FALSE(h.drv().idle());  // still busy with the first points
+  h.drv().soft_reset();
+  h.drv().wait_idle();
+  // The datapath restarted: empty map, PE counters back to 0, configuration kept.
+  for (bool v : h.drv().pe_root_valid()) EXPECT_FALSE(v);
+  const auto c = h.drv().counters();
+  for (unsigned p = 0; p < 8; ++p) {
+    EXPECT_EQ(c.pe[p].rows_used, 1u);
+    EXPECT_EQ(c.pe[p].updates, 0u);
+  }
+  EXPECT_EQ(h.bus().read32(omu::regs::kHit), uint32_t(uint16_t(h.cfg().params.hit)));
+  // A fresh model sees the same as the hardware from here on (the global counters kept
+  // counting, so compare the map only).
+  h.model() = omu::AccelModel(kRows);
+  h.ref().clear();
+  for (size_t i = 300; i < 600; ++i) h.point(s.points[i].x(), s.points[i].y(), s.points[i].z());
+  h.drv().wait_idle();
+  h.expect_memory_equal();
+  h.expect_octomap_equal();
+}
+
+TEST(Top, ClearMapIsOrderedWithTheStream) {
+  TopHarness h(kRows);
+  const auto s = load_first_scan(scan_dat(), 400);
+  h.set_origin(0, 0, 0);
+  for (size_t i = 0; i < 200; ++i) h.point(s.points[i].x(), s.points[i].y(), s.points[i].z());
+  h.clear_map();  // no wait: lands behind the 200 points
+  for (size_t i = 200; i < 400; ++i) h.point(s.points[i].x(), s.points[i].y(), s.points[i].z());
+  h.expect_counters_equal();
+  h.expect_memory_equal();
+  h.expect_octomap_equal();
+}
+
+TEST(Top, ConfigWriteWhileBusyIsFlagged) {
+  TopHarness h(kRows);
+  const auto s = load_first_scan(scan_dat(), 100);
+  h.set_origin(0, 0, 0);
+  for (const auto& p : s.points) h.drv().push_point(p.x(), p.y(), p.z());
+  h.bus().write32(omu::regs::kOccThres, 0);
+  EXPECT_TRUE(h.drv().errors().write_while_busy());
+}
+
+}  // namespace
