@@ -42,6 +42,7 @@ class Dut {
     ctx_->fatalOnError(false);  // assertion failures set gotError() instead of abort()
     ctx_->randReset(2);         // randomise uninitialised state (reset bugs show up)
     ctx_->randSeed(static_cast<int>(test_seed(1) & 0x7fffffff));
+    ctx_->traceEverOn(true);    // so that start_trace() works at any time
     model_ = std::make_unique<Model>(ctx_.get(), "TOP");
     if (trace) open_trace();
     events::bind_cycle_counter(&cycle_);
@@ -56,10 +57,7 @@ class Dut {
   ~Dut() {
     events::bind_cycle_counter(nullptr);
     model_->final();
-    if (fst_) {
-      fst_->close();
-      std::printf("[omu] trace written: gtkwave %s\n", trace_path_.c_str());
-    }
+    stop_trace();
   }
 
   Model* operator->() { return model_.get(); }
@@ -96,6 +94,26 @@ class Dut {
     model_->eval();
   }
 
+  // Start an FST trace into `path` now (e.g. for a cycle window); a trace already open is
+  // closed first. stop_trace() closes it. The constructor's trace (OMU_TRACE=1) uses this.
+  void start_trace(const std::string& path) {
+    stop_trace();
+    const std::filesystem::path p(path);
+    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+    trace_path_ = path;
+    fst_ = std::make_unique<VerilatedFstC>();
+    model_->trace(fst_.get(), 99);
+    fst_->open(trace_path_.c_str());
+  }
+  void stop_trace() {
+    if (!fst_) return;
+    fst_->close();
+    fst_.reset();
+    std::printf("[omu] trace written: gtkwave %s\n", trace_path_.c_str());
+  }
+  bool tracing() const { return fst_ != nullptr; }
+  const std::string& trace_path() const { return trace_path_; }
+
   uint64_t cycle() const { return cycle_; }
   // True once any assertion or $error fired.
   bool error() const { return ctx_->gotError(); }
@@ -110,17 +128,12 @@ class Dut {
   }
 
   void open_trace() {
-    ctx_->traceEverOn(true);
     std::filesystem::path dir = "traces";
     if (const char* d = std::getenv("OMU_TRACE_DIR")) dir = d;
-    std::filesystem::create_directories(dir);
     std::string file = name_;
     for (char& c : file)
       if (c == '/' || c == ' ' || c == ':') c = '_';
-    trace_path_ = (dir / (file + ".fst")).string();
-    fst_ = std::make_unique<VerilatedFstC>();
-    model_->trace(fst_.get(), 99);
-    fst_->open(trace_path_.c_str());
+    start_trace((dir / (file + ".fst")).string());
   }
 
   void dump() {
