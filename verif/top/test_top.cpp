@@ -72,6 +72,31 @@ TEST(Top, RealScanMatchesModelAndOctomap) {
   std::printf("[omu]   %llu OctoMap leaves queried through QUERY_*, all equal\n", (unsigned long long)q);
 }
 
+// A real scan graph through the whole top: 7-Scenes frame 0 (Kinect, 17 k points) at 0.05 m.
+TEST(Top, Real7ScenesGraphFrame) {
+  const char* d = std::getenv("OMU_DATA");
+  if (!d) GTEST_SKIP() << "OMU_DATA unset";
+  omu::tb::TopHarness h(kRows, {}, 1, 0.05);
+  const auto s = load_first_scan(std::string(d) + "/7scenes_tsdf_fusion/7scenes_10frames_sub4.graph");
+  const uint64_t c0 = h.drv().counters().cycles;
+  h.scan(s);
+  h.drv().wait_idle();
+  const auto c = h.drv().counters();
+  const double cyc = double(c.cycles - c0);
+  std::printf("[omu] top, 7-Scenes frame 0 at 0.05 m (ray semantics): %zu points, %llu rays, %llu voxel updates, "
+              "%.0f cycles, %.2f cycles/update; PE busy %%:",
+              s.points.size(), (unsigned long long)c.rays, (unsigned long long)c.voxel_updates, cyc,
+              cyc / double(c.voxel_updates));
+  for (unsigned p = 0; p < 8; ++p) std::printf(" %.1f", 100.0 * double(c.pe[p].busy) / cyc);
+  std::printf("; rows high-water:");
+  for (unsigned p = 0; p < 8; ++p) std::printf(" %u", c.pe[p].rows_hwm);
+  std::printf("\n");
+  ASSERT_FALSE(h.drv().errors().overflow());
+  h.expect_counters_equal();
+  const uint64_t q = h.expect_octomap_equal();
+  std::printf("[omu]   %llu OctoMap leaves queried through QUERY_*, all equal\n", (unsigned long long)q);
+}
+
 TEST(Top, SphericalGraphFullScan) {
   const char* d = std::getenv("OMU_DATA");
   if (!d) GTEST_SKIP() << "OMU_DATA unset";
