@@ -11,10 +11,15 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
 endif()
 
+# ccache: every verilated model compiles the same Verilator runtime again; with the build
+# directory not hashed and paths made relative, those compiles (and a rebuild in another
+# clone) hit the cache.
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(_omu_launcher env CCACHE_NOHASHDIR=1 CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
+      CCACHE_SLOPPINESS=time_macros,include_file_mtime,include_file_ctime ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${_omu_launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${_omu_launcher})
 endif()
 
 find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT})

@@ -211,6 +211,35 @@ TEST(Top, SoftResetInTheMiddleOfAScan) {
   h.expect_octomap_equal();
 }
 
+// Memory full at the top: direct voxel updates on disjoint paths fill PE 0's rows.
+TEST(Top, MemoryFullRefusesAndFlags) {
+  TopHarness h(kRows);
+  std::mt19937_64 rng(3);
+  int n = 0;
+  while (!h.drv().errors().overflow()) {
+    for (int i = 0; i < 64; ++i, ++n)
+      h.voxel(Key{uint16_t(rng() & 0x7fff), uint16_t(rng() & 0x7fff), uint16_t(rng() & 0x7fff)}, true);
+    h.drv().wait_idle();
+    ASSERT_LT(n, 4 * int(kRows)) << "PE 0 never filled";
+  }
+  const auto c = h.drv().counters();
+  EXPECT_GT(c.pe[0].refused, 0u);
+  EXPECT_GE(c.pe[0].rows_hwm + 14, kRows);
+  // Consistent and queryable; an update that needs no row still works.
+  h.voxel(Key{0x0123, 0x0456, 0x0789}, false);
+  h.expect_counters_equal();
+  h.expect_octomap_equal(3000);
+  // Clearing ERR.overflow re-arms it: the next refusal sets it again.
+  h.drv().clear_errors(omu::regs::kErrOverflowMask);
+  EXPECT_FALSE(h.drv().errors().overflow());
+  for (int i = 0; i < 64 && !h.drv().errors().overflow(); ++i) {
+    h.voxel(Key{uint16_t(rng() & 0x7fff), uint16_t(rng() & 0x7fff), uint16_t(rng() & 0x7fff)}, true);
+    h.drv().wait_idle();
+  }
+  EXPECT_TRUE(h.drv().errors().overflow());
+  h.expect_counters_equal();
+}
+
 TEST(Top, ClearMapIsOrderedWithTheStream) {
   TopHarness h(kRows);
   const auto s = load_first_scan(scan_dat(), 400);

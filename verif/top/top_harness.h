@@ -62,7 +62,12 @@ class TopHarness {
     p.p[1] = f32_bits(y);
     p.p[2] = f32_bits(z);
     const RayResult r = model_.point(ray_, p, cfg_.params);
-    for (const RayVoxel& v : model_.last_voxels()) ref_->apply({v.key, v.hit});
+    // OctoMap gets the keys the accelerator produced, except updates refused for lack of
+    // rows (OctoMap has no memory limit).
+    const auto& vox = model_.last_voxels();
+    const auto& res = model_.last_results();
+    for (size_t i = 0; i < vox.size(); ++i)
+      if (res[i] != UpdateResult::kRefused) ref_->apply({vox[i].key, vox[i].hit});
     return r;
   }
 
@@ -73,8 +78,7 @@ class TopHarness {
 
   void voxel(const Key& k, bool hit) {
     drv_->voxel_update(k, hit);
-    model_.voxel(k, hit, cfg_.params);
-    ref_->apply({k, hit});
+    if (model_.voxel(k, hit, cfg_.params) != UpdateResult::kRefused) ref_->apply({k, hit});
   }
 
   void clear_map() {

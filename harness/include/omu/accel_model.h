@@ -47,7 +47,8 @@ class AccelModel {
         ++cnt_.rejected_range;
         break;
     }
-    for (const RayVoxel& v : buf_) voxel(v.key, v.hit, pp);
+    res_.clear();
+    for (const RayVoxel& v : buf_) res_.push_back(voxel(v.key, v.hit, pp));
     return r;
   }
 
@@ -64,14 +65,17 @@ class AccelModel {
   const CoreModel& core() const { return core_; }
   RayCasterModel& ray() { return ray_; }
   const AccelCounters& counters() const { return cnt_; }
-  // The voxel updates of the last point() call, in order.
+  // The voxel updates of the last point() call, in order, and what each did (a refused
+  // update, memory full, changed nothing).
   const std::vector<RayVoxel>& last_voxels() const { return buf_; }
+  const std::vector<UpdateResult>& last_results() const { return res_; }
 
  private:
   CoreModel core_;
   RayCasterModel ray_;
   AccelCounters cnt_;
   std::vector<RayVoxel> buf_;
+  std::vector<UpdateResult> res_;
 };
 
 }  // namespace omu
