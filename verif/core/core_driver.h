@@ -46,11 +46,7 @@ class CoreDriver {
 
   void set_params(const PeParams& p) {
     params_ = p;
-    dut_->cfg_hit_i = static_cast<uint16_t>(p.hit);
-    dut_->cfg_miss_i = static_cast<uint16_t>(p.miss);
-    dut_->cfg_clamp_min_i = static_cast<uint16_t>(p.clamp_min);
-    dut_->cfg_clamp_max_i = static_cast<uint16_t>(p.clamp_max);
-    dut_->cfg_occ_thres_i = static_cast<uint16_t>(p.occ_thres);
+    drive_params(dut_.model(), p);
   }
   const PeParams& params() const { return params_; }
   CoreModel& model() { return model_; }
@@ -58,8 +54,7 @@ class CoreDriver {
   void send(uint8_t op, bool hit, const Key& k, unsigned pe = 0) {
     while (pct(pat_.src_idle_pct)) cycle();
     dut_->cmd_valid_i = 1;
-    dut_->cmd_i = (uint64_t(op) << 49) | (uint64_t(hit) << 48) | (uint64_t(k.z) << 32) |
-                  (uint64_t(k.y) << 16) | uint64_t(k.x);
+    dut_->cmd_i = pack_req(op, hit, k);
     dut_->cmd_pe_i = pe;
     for (;;) {
       drive_sink();
@@ -177,17 +172,7 @@ class CoreDriver {
   bool pct(int p) { return p > 0 && int(rng_() % 100) < p; }
   void drive_sink() { dut_->rsp_ready_i = pct(pat_.sink_stall_pct) ? 0 : 1; }
   void collect() {
-    if (dut_->rsp_valid_o && dut_->rsp_ready_i) {
-      const auto& w = dut_->rsp_o;
-      PeRsp r;
-      r.word = uint64_t(w[0]) | (uint64_t(w[1]) << 32);
-      const uint32_t hi = w[2];
-      r.lo = static_cast<int16_t>(hi & 0xffff);
-      r.depth = static_cast<uint8_t>((hi >> 16) & 0x1f);
-      r.status = static_cast<uint8_t>((hi >> 21) & 3);
-      r.op = static_cast<uint8_t>((hi >> 23) & 3);
-      rsps_.push_back(r);
-    }
+    if (dut_->rsp_valid_o && dut_->rsp_ready_i) rsps_.push_back(decode_rsp(dut_->rsp_o));
   }
   void tick() {
     dut_.tick();

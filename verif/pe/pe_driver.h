@@ -36,6 +36,36 @@ struct PeRsp {
   uint64_t word = 0;
 };
 
+// Shared by the PE and core drivers: the s3.12 parameter inputs, the request word and the
+// response word (omu_pkg::pe_req_t / pe_rsp_t bit layouts).
+template <class V>
+void drive_params(V& m, const PeParams& p) {
+  m.cfg_hit_i = static_cast<uint16_t>(p.hit);
+  m.cfg_miss_i = static_cast<uint16_t>(p.miss);
+  m.cfg_clamp_min_i = static_cast<uint16_t>(p.clamp_min);
+  m.cfg_clamp_max_i = static_cast<uint16_t>(p.clamp_max);
+  m.cfg_occ_thres_i = static_cast<uint16_t>(p.occ_thres);
+}
+
+// pe_req_t: {op[50:49], hit[48], z[47:32], y[31:16], x[15:0]}
+inline uint64_t pack_req(uint8_t op, bool hit, const Key& k) {
+  return (uint64_t(op) << 49) | (uint64_t(hit) << 48) | (uint64_t(k.z) << 32) | (uint64_t(k.y) << 16) |
+         uint64_t(k.x);
+}
+
+// pe_rsp_t: {op[88:87], status[86:85], depth[84:80], lo[79:64], word[63:0]} (VlWide<3>)
+template <class W>
+PeRsp decode_rsp(const W& w) {
+  PeRsp r;
+  r.word = uint64_t(w[0]) | (uint64_t(w[1]) << 32);
+  const uint32_t hi = w[2];
+  r.lo = static_cast<int16_t>(hi & 0xffff);
+  r.depth = static_cast<uint8_t>((hi >> 16) & 0x1f);
+  r.status = static_cast<uint8_t>((hi >> 21) & 3);
+  r.op = static_cast<uint8_t>((hi >> 23) & 3);
+  return r;
+}
+
 template <class V>
 class PeDriver {
  public:
@@ -50,11 +80,7 @@ class PeDriver {
 
   void set_params(const PeParams& p) {
     params_ = p;
-    dut_->cfg_hit_i = static_cast<uint16_t>(p.hit);
-    dut_->cfg_miss_i = static_cast<uint16_t>(p.miss);
-    dut_->cfg_clamp_min_i = static_cast<uint16_t>(p.clamp_min);
-    dut_->cfg_clamp_max_i = static_cast<uint16_t>(p.clamp_max);
-    dut_->cfg_occ_thres_i = static_cast<uint16_t>(p.occ_thres);
+    drive_params(dut_.model(), p);
   }
   const PeParams& params() const { return params_; }
   PeModel& model() { return model_; }
@@ -64,8 +90,7 @@ class PeDriver {
   void send(uint8_t op, bool hit, const Key& k) {
     while (pct(pat_.src_idle_pct)) cycle();
     dut_->req_valid_i = 1;
-    dut_->req_i = (uint64_t(op) << 49) | (uint64_t(hit) << 48) | (uint64_t(k.z) << 32) |
-                  (uint64_t(k.y) << 16) | uint64_t(k.x);
+    dut_->req_i = pack_req(op, hit, k);
     for (;;) {
       const uint64_t c = dut_.cycle();
       const bool fire = cycle_with_req();
@@ -192,18 +217,7 @@ class PeDriver {
   void drive_sink() { dut_->rsp_ready_i = pct(pat_.sink_stall_pct) ? 0 : 1; }
 
   void collect() {
-    if (dut_->rsp_valid_o && dut_->rsp_ready_i) {
-      // rsp_o: {op[2], status[2], depth[5], lo[16], word[64]} = 89 bits (VlWide<3>)
-      const auto& w = dut_->rsp_o;
-      PeRsp r;
-      r.word = uint64_t(w[0]) | (uint64_t(w[1]) << 32);
-      const uint32_t hi = w[2];
-      r.lo = static_cast<int16_t>(hi & 0xffff);
-      r.depth = static_cast<uint8_t>((hi >> 16) & 0x1f);
-      r.status = static_cast<uint8_t>((hi >> 21) & 3);
-      r.op = static_cast<uint8_t>((hi >> 23) & 3);
-      rsps_.push_back(r);
-    }
+    if (dut_->rsp_valid_o && dut_->rsp_ready_i) rsps_.push_back(decode_rsp(dut_->rsp_o));
   }
 
   bool cycle_with_req() {
