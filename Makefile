@@ -21,7 +21,7 @@ DEB_PKGS := build-essential cmake ccache python3 bzip2 \
 # Top modules linted on their own, in file-list order; synthesized: every top whose logic is
 # not already contained in a later one (omu_top contains omu_core).
 TOPS := omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu_core omu_top
-SYNTH_TOPS ?= omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu_top
+SYNTH_TOPS ?= omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu_core
 
 VERILATOR ?= verilator
 LINT_FLAGS := --lint-only -Wall --assert lint/omu.vlt -f rtl/omu.f
@@ -58,6 +58,9 @@ lint:
 
 synth:
 	scripts/synth.sh $(BUILD)/synth $(SYNTH_TOPS)
+	# The whole top: the memory-inference flow (reads everything, infers every bank as a
+	# memory, no latches or loops); its generic flow takes over 5 minutes on 2 cores.
+	SYNTH_FLOWS=mem scripts/synth.sh $(BUILD)/synth_top omu_top
 
 clean:
 	rm -rf $(BUILD)
