@@ -1,0 +1,588 @@
+// Copyright 2026 The OMU Authors
+// SPDX-License-Identifier: Apache-2.0
+//
+// omu-sim: streams point clouds (or direct voxel updates) through the verilated OMU (omu_top,
+// driven only through omu::Driver over AXI4-Lite), checks the map against OctoMap, exports it
+// and reports cycles. Usage: omu-sim --help; docs/user-guide.md.
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "Vomu_top.h"
+#include "omu/map_export.h"
+#include "omu/octomap_ref.h"
+#include "omu/readers.h"
+#include "omu/sim_report.h"
+#include "omu/sim_session.h"
+
+#ifndef OMU_SIM_ROWS
+#error "OMU_SIM_ROWS (the -GRows value omu_top was verilated with) must be defined"
+#endif
+#ifndef OMU_SIM_DEFAULT_INPUT
+#error "OMU_SIM_DEFAULT_INPUT (path of the embedded data/scan.dat.bz2) must be defined"
+#endif
+
+namespace {
+
+constexpr unsigned kBuiltRows = OMU_SIM_ROWS;
+constexpr int kExitOk = 0, kExitMismatch = 1, kExitUsage = 2;
+
+const char* kUsage =
+    "usage: omu-sim [INPUT] [--res 0.2] [--max-range M] [--mode ray] [--pes 8] [--rows N]\n"
+    "               [--check none|final|scan] [--bt OUT.bt] [--ot OUT.ot] [--json REPORT.json]\n"
+    "               [--updates FILE] [--clock-ghz 1.0] [--scans A:B] [-q]\n";
+
+const char* kHelp =
+    "\n"
+    "Streams a point cloud through the verilated OMU accelerator (omu_top, driven through the host\n"
+    "driver over AXI4-Lite), checks the map against OctoMap and reports simulated cycles.\n"
+    "\n"
+    "INPUT            .graph (OctoMap ScanGraph), .pcd, .ply (one scan), .txt/.list (lines\n"
+    "                 'path x y z qw qx qy qz'), .dat/.dat.bz2 (OctoMap scan.dat text).\n"
+    "                 Default: the embedded OctoMap scan.dat (" OMU_SIM_DEFAULT_INPUT ").\n"
+    "--res R          voxel size in m (1/R must be exact in float32: 0.2, 0.1, 0.05 ...). Default 0.2.\n"
+    "--max-range M    sensor range in m: longer rays are truncated and mark no hit. Default: none.\n"
+    "--mode ray       update semantics: ray (OctoMap insertRay per point). Only ray is implemented.\n"
+    "--pes 8          processing elements; the RTL has 8.\n"
+    "--rows N         rows per bank; must equal the built value (rebuild: cmake -DOMU_SIM_ROWS=N).\n"
+    "--check C        none | final (default: compare with OctoMap at the end) | scan (after each scan).\n"
+    "--bt OUT.bt      write the accelerator's map as OctoMap .bt (max-likelihood).\n"
+    "--ot OUT.ot      write the accelerator's map as OctoMap .ot (exact log-odds).\n"
+    "--json FILE      write the report as JSON.\n"
+    "--updates FILE   direct voxel updates, one 'kx ky kz hit|miss' per line, instead of INPUT.\n"
+    "--clock-ghz F    clock for the time and frame-rate figures. Default 1.0.\n"
+    "--scans A:B      only scans A..B-1 (0-based; 'A:', ':B' and 'A' work too).\n"
+    "-q               no progress display.\n"
+    "\n"
+    "Exit status: 0 success, 1 mismatch against OctoMap / refused updates / hardware error,\n"
+    "2 bad usage or bad input.\n";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::string input;
+  bool input_given = false;
+  double res = 0.2;
+  double max_range = -1.0;
+  std::string mode = "ray";
+  unsigned pes = 8;
+  std::optional<unsigned long> rows;
+  std::string check = "final";
+  std::string bt, ot, json, updates;
+  double clock_ghz = 1.0;
+  std::string scans_text;
+  omu::ScanRange scans;
+  bool quiet = false;
+};
+
+double parse_number(const std::string& flag, const std::string& v) {
+  char* end = nullptr;
+  errno = 0;
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || !end || *end != '\0' || errno == ERANGE || !std::isfinite(d))
+    throw UsageError(fmt::format("{} expects a number, got \"{}\"", flag, v));
+  return d;
+}
+
+unsigned long parse_count(const std::string& flag, const std::string& v) {
+  if (v.empty() || v.size() > 9 || v.find_first_not_of("0123456789") != std::string::npos)
+    throw UsageError(fmt::format("{} expects a positive integer, got \"{}\"", flag, v));
+  return std::strtoul(v.c_str(), nullptr, 10);
+}
+
+Options parse_args(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    std::string val;
+    bool has_val = false;
+    if (a.rfind("--", 0) == 0) {
+      const size_t eq = a.find('=');
+      if (eq != std::string::npos) {
+        val = a.substr(eq + 1);
+        a = a.substr(0, eq);
+        has_val = true;
+      }
+    }
+    auto value = [&]() -> std::string {
+      if (has_val) return val;
+      if (i + 1 >= argc) throw UsageError(fmt::format("{} needs a value", a));
+      return argv[++i];
+    };
+    if (a == "-h" || a == "--help") {
+      std::fputs(kUsage, stdout);
+      std::fputs(kHelp, stdout);
+      std::exit(kExitOk);
+    } else if (a == "-q" || a == "--quiet") {
+      o.quiet = true;
+    } else if (a == "--res") {
+      o.res = parse_number(a, value());
+    } else if (a == "--max-range") {
+      o.max_range = parse_number(a, value());
+    } else if (a == "--mode") {
+      o.mode = value();
+    } else if (a == "--pes") {
+      o.pes = static_cast<unsigned>(parse_count(a, value()));
+    } else if (a == "--rows") {
+      o.rows = parse_count(a, value());
+    } else if (a == "--check") {
+      o.check = value();
+    } else if (a == "--bt") {
+      o.bt = value();
+    } else if (a == "--ot") {
+      o.ot = value();
+    } else if (a == "--json") {
+      o.json = value();
+    } else if (a == "--updates") {
+      o.updates = value();
+    } else if (a == "--clock-ghz") {
+      o.clock_ghz = parse_number(a, value());
+    } else if (a == "--scans") {
+      o.scans_text = value();
+      try {
+        o.scans = omu::parse_scan_range(o.scans_text);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--scans: ") + e.what());
+      }
+    } else if (!a.empty() && a[0] == '-' && a != "-") {
+      throw UsageError(fmt::format("unknown option \"{}\"", argv[i]));
+    } else {
+      if (o.input_given) throw UsageError(fmt::format("more than one INPUT (\"{}\" and \"{}\")", o.input, a));
+      o.input = a;
+      o.input_given = true;
+    }
+  }
+  // Semantics of the values.
+  if (o.mode == "scan")
+    throw UsageError(
+        "--mode scan: scan semantics (OctoMap insertPointCloud: per-scan dedup, occupied wins) is not implemented "
+        "in the hardware yet; use --mode ray (OctoMap insertRay per point)");
+  if (o.mode != "ray") throw UsageError(fmt::format("--mode \"{}\": unknown mode (only \"ray\" is implemented)", o.mode));
+  if (o.pes != 8)
+    throw UsageError(fmt::format("--pes {}: the RTL has 8 processing elements (one per first-level octant); only "
+                                 "--pes 8 is supported",
+                                 o.pes));
+  if (o.rows && *o.rows != kBuiltRows)
+    throw UsageError(fmt::format("--rows {}: this omu-sim was built with {} rows per bank (omu_top -GRows={}, a "
+                                 "compile-time parameter); rebuild with: cmake -DOMU_SIM_ROWS={} -S . -B build && "
+                                 "cmake --build build --target omu-sim",
+                                 *o.rows, kBuiltRows, kBuiltRows, *o.rows));
+  if (o.check != "none" && o.check != "final" && o.check != "scan")
+    throw UsageError(fmt::format("--check \"{}\": expected none, final or scan", o.check));
+  if (!(o.res > 0)) throw UsageError(fmt::format("--res {}: must be > 0", o.res));
+  if (static_cast<double>(static_cast<float>(1.0 / o.res)) != 1.0 / o.res)
+    throw UsageError(fmt::format("--res {}: 1/res = {} is not exact in float32; the accelerator's key conversion "
+                                 "equals OctoMap's only then (use e.g. 0.2, 0.1, 0.05, 0.08)",
+                                 o.res, 1.0 / o.res));
+  if (!(o.clock_ghz > 0)) throw UsageError(fmt::format("--clock-ghz {}: must be > 0", o.clock_ghz));
+  if (!o.updates.empty() && o.input_given)
+    throw UsageError("--updates replaces INPUT: give either an INPUT file or --updates FILE");
+  if (!o.updates.empty() && !o.scans_text.empty()) throw UsageError("--scans selects scans of INPUT, not of --updates");
+  if (!o.input_given) o.input = OMU_SIM_DEFAULT_INPUT;
+  return o;
+}
+
+// Opens each output once before the (long) run, so that a bad path fails at once.
+void check_writable(const std::string& flag, const std::string& path) {
+  if (path.empty()) return;
+  std::ofstream f(path, std::ios::app);
+  if (!f) throw InputError(fmt::format("{} {}: cannot open for writing ({})", flag, path, std::strerror(errno)));
+}
+
+// With -q, the libraries' own chatter on stderr (OctoMap's "reading 1 nodes from binary
+// file...", PCL's messages) is silenced while they run; omu-sim's own errors still print (the
+// scope ends before the handler runs).
+class QuietStderr {
+ public:
+  explicit QuietStderr(bool on) {
+    if (!on) return;
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    const int fd = ::open("/dev/null", O_WRONLY);
+    if (saved_ < 0 || fd < 0 || ::dup2(fd, STDERR_FILENO) < 0) restore();
+    if (fd >= 0) ::close(fd);
+  }
+  ~QuietStderr() { restore(); }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  void restore() {
+    if (saved_ < 0) return;
+    std::fflush(stderr);
+    ::dup2(saved_, STDERR_FILENO);
+    ::close(saved_);
+    saved_ = -1;
+  }
+  int saved_ = -1;
+};
+
+// Progress: a bar on a terminal (stderr), plain lines otherwise, nothing with -q.
+class Progress {
+ public:
+  explicit Progress(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1) {}
+
+  void begin(size_t scan, size_t scans, size_t points, const char* unit = "points") {
+    unit_ = unit;
+    scan_ = scan;
+    scans_ = scans;
+    points_ = points;
+    t0_ = last_ = Clock::now();
+  }
+
+  void point(size_t done, uint64_t cycles) {
+    if (quiet_ || (done & 63) != 0) return;
+    const auto now = Clock::now();
+    const double since = std::chrono::duration<double>(now - last_).count();
+    if (tty_ && since >= 0.1) {
+      last_ = now;
+      draw(done, cycles);
+    } else if (!tty_ && since >= 10.0) {
+      last_ = now;
+      std::fprintf(stderr, "omu-sim: %s %zu/%zu: %zu/%zu %s (%.0f %%), %.2f Mcycles, %.0f s\n", what(), scan_ + 1,
+                   scans_, done, points_, unit_, 100.0 * double(done) / double(points_ ? points_ : 1),
+                   double(cycles) / 1e6, elapsed());
+    }
+  }
+
+  void end(uint64_t updates, uint64_t cycles) {
+    if (quiet_) return;
+    if (tty_) {
+      draw(points_, cycles);
+      std::fputc('\n', stderr);
+    } else {
+      std::fprintf(stderr, "omu-sim: %s %zu/%zu: %zu %s, %llu voxel updates, %llu cycles, %.1f s\n", what(),
+                   scan_ + 1, scans_, points_, unit_, (unsigned long long)updates, (unsigned long long)cycles,
+                   elapsed());
+    }
+    std::fflush(stderr);
+  }
+
+  void message(const std::string& m) {
+    if (quiet_) return;
+    std::fprintf(stderr, "omu-sim: %s\n", m.c_str());
+    std::fflush(stderr);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
+  void draw(size_t done, uint64_t cycles) {
+    constexpr int kWidth = 30;
+    const double f = points_ ? double(done) / double(points_) : 1.0;
+    const int fill = static_cast<int>(f * kWidth);
+    std::string bar(static_cast<size_t>(fill), '#');
+    bar.resize(kWidth, '.');
+    std::fprintf(stderr, "\r  %s %zu/%zu [%s] %3.0f %%  %zu/%zu %s  %.2f Mcycles  %.0f s ", what(), scan_ + 1, scans_,
+                 bar.c_str(), 100.0 * f, done, points_, unit_, double(cycles) / 1e6, elapsed());
+    std::fflush(stderr);
+  }
+
+  const char* what() const { return std::strcmp(unit_, "points") == 0 ? "scan" : "batch"; }
+
+  bool quiet_, tty_;
+  const char* unit_ = "points";
+  size_t scan_ = 0, scans_ = 0, points_ = 0;
+  Clock::time_point t0_, last_;
+};
+
+using Session = omu::SimSession<Vomu_top>;
+
+// Adds one check (counters, back door, front door) to the report; returns the map check.
+omu::MapCheck run_check(Session& s, omu::SimReport& r) {
+  const omu::CounterCheck cc = s.check_counters();
+  omu::MapCheck mc = s.check_map();
+  ++r.checks_run;
+  r.voxels_compared += mc.queried;
+  r.leaves_compared += mc.leaves_compared;
+  r.query_mismatches += mc.query_mismatches;
+  r.structure_mismatches += mc.structure_mismatches;
+  r.value_mismatches += mc.value_mismatches;
+  r.count_mismatches += mc.count_mismatches;
+  r.counter_mismatches += cc.mismatches;
+  r.mismatches += mc.mismatches() + cc.mismatches;
+  r.octomap_nodes = mc.ref_nodes;
+  r.octomap_leaves = mc.ref_leaves;
+  const std::string tag = r.checks_run > 1 || r.check == "scan" ? fmt::format("[check {}] ", r.checks_run) : "";
+  for (const auto& n : cc.notes)
+    if (r.first_mismatches.size() < omu::kMaxNotes) r.first_mismatches.push_back(tag + "counter " + n);
+  for (const auto& n : mc.notes)
+    if (r.first_mismatches.size() < omu::kMaxNotes) r.first_mismatches.push_back(tag + n);
+  return mc;
+}
+
+// OctoMap with its own ray casting and float defaults, point by point in the same order.
+std::unique_ptr<omu::ref::Reference> octomap_own(const std::vector<omu::PointScan>& scans, double res,
+                                                 double max_range) {
+  auto ref = std::make_unique<omu::ref::Reference>(omu::ref::Reference::octomap_defaults(res));
+  constexpr size_t kChunk = 4096;  // bounded memory for the update list
+  for (const omu::PointScan& s : scans) {
+    for (size_t b = 0; b < s.points.size(); b += kChunk) {
+      omu::ref::Scan rs;
+      rs.origin = octomap::point3d(s.origin[0], s.origin[1], s.origin[2]);
+      for (size_t i = b; i < s.points.size() && i < b + kChunk; ++i)
+        rs.points.push_back(s.points[i][0], s.points[i][1], s.points[i][2]);
+      ref->apply(omu::ref::ray_updates({rs}, res, max_range, -1, 0));
+    }
+  }
+  return ref;
+}
+
+int run(const Options& o) {
+  using Clock = std::chrono::steady_clock;
+  const auto t_start = Clock::now();
+  Progress progress(o.quiet);
+  omu::SimReport r;
+  r.input = o.updates.empty() ? o.input : o.updates;
+  r.resolution = o.res;
+  r.max_range = o.max_range;
+  r.mode = o.mode;
+  r.pes = o.pes;
+  r.check = o.check;
+  r.clock_ghz = o.clock_ghz;
+  r.ot_path = o.ot;
+  r.bt_path = o.bt;
+  r.json_path = o.json;
+
+  // ---- input -------------------------------------------------------------------------------
+  std::vector<omu::PointScan> scans;
+  std::vector<omu::KeyUpdate> updates;
+  try {
+    QuietStderr quiet(o.quiet);
+    check_writable("--ot", o.ot);
+    check_writable("--bt", o.bt);
+    check_writable("--json", o.json);
+    if (!o.updates.empty()) {
+      updates = omu::read_voxel_updates(o.updates);
+      r.format = "updates";
+      r.scan_range = "-";
+      r.scans_in_file = 0;
+    } else {
+      size_t total = 0;
+      scans = omu::read_scans(o.input, o.scans, &total);
+      r.format = omu::format_name(omu::input_format(o.input));
+      r.scans_in_file = total;
+      const size_t last = std::min(total, o.scans.last);
+      r.scan_range = fmt::format("{}:{}", o.scans.first, last);
+    }
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "omu-sim: error: %s\n", e.what());
+    return kExitUsage;
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "omu-sim: error: %s\n", e.what());
+    return kExitUsage;
+  }
+  size_t total_points = 0;
+  for (const auto& s : scans) total_points += s.points.size();
+  if (!updates.empty())
+    progress.message(fmt::format("{}: {} direct voxel updates", o.updates, updates.size()));
+  else
+    progress.message(fmt::format("{} ({}): {} scan{} ({} in the file), {} points", o.input, r.format, scans.size(),
+                                 scans.size() == 1 ? "" : "s", r.scans_in_file, total_points));
+
+  // ---- the accelerator -----------------------------------------------------------------------
+  omu::MapConfig cfg;
+  cfg.resolution = o.res;
+  cfg.max_range = o.max_range;
+  Session sess(kBuiltRows, cfg, {}, 1, "omu-sim");
+  omu::Driver& drv = sess.drv();
+  r.rows = drv.info().rows;
+  if (r.rows != kBuiltRows)
+    throw omu::DriverError(fmt::format("ROWS reads {}, the build says {}", r.rows, kBuiltRows));
+
+  omu::HwCounters acc{};  // sums of per-scan deltas
+  auto add_delta = [&](const omu::HwCounters& a, const omu::HwCounters& b, uint64_t cyc) {
+    acc.cycles += cyc;
+    acc.points_accepted += b.points_accepted - a.points_accepted;
+    acc.points_rejected += b.points_rejected - a.points_rejected;
+    acc.rays += b.rays - a.rays;
+    acc.voxel_updates += b.voxel_updates - a.voxel_updates;
+    for (unsigned p = 0; p < omu::kNumPes; ++p) {
+      auto& d = acc.pe[p];
+      d.updates += b.pe[p].updates - a.pe[p].updates;
+      d.noops += b.pe[p].noops - a.pe[p].noops;
+      d.prunes += b.pe[p].prunes - a.pe[p].prunes;
+      d.expands += b.pe[p].expands - a.pe[p].expands;
+      d.refused += b.pe[p].refused - a.pe[p].refused;
+      d.busy += b.pe[p].busy - a.pe[p].busy;
+      d.stall += b.pe[p].stall - a.pe[p].stall;
+    }
+  };
+  auto cycles_now = [&] { return drv.bus().read64(omu::regs::kCyclesLo); };
+
+  double sim_wall = 0;
+  std::optional<omu::MapCheck> last_check;
+  if (!updates.empty()) {
+    const omu::HwCounters c0 = drv.counters();
+    const auto w0 = Clock::now();
+    progress.begin(0, 1, updates.size(), "updates");
+    const uint64_t cyc0 = cycles_now();
+    for (size_t i = 0; i < updates.size(); ++i) {
+      sess.voxel(updates[i].key, updates[i].hit);
+      progress.point(i + 1, sess.dut().cycle());
+    }
+    drv.wait_idle();
+    const uint64_t cyc1 = cycles_now();
+    sim_wall += std::chrono::duration<double>(Clock::now() - w0).count();
+    const omu::HwCounters c1 = drv.counters();
+    add_delta(c0, c1, cyc1 - cyc0);
+    progress.end(c1.voxel_updates - c0.voxel_updates, cyc1 - cyc0);
+    r.direct_updates = updates.size();
+    if (o.check != "none") last_check = run_check(sess, r);
+  } else {
+    for (size_t si = 0; si < scans.size(); ++si) {
+      const omu::PointScan& s = scans[si];
+      const omu::HwCounters c0 = drv.counters();
+      const auto w0 = Clock::now();
+      progress.begin(si, scans.size(), s.points.size());
+      const uint64_t cyc0 = cycles_now();
+      sess.scan(s, [&](size_t i) { progress.point(i + 1, sess.dut().cycle() - cyc0); });
+      drv.wait_idle();
+      const uint64_t cyc1 = cycles_now();
+      sim_wall += std::chrono::duration<double>(Clock::now() - w0).count();
+      const omu::HwCounters c1 = drv.counters();
+      add_delta(c0, c1, cyc1 - cyc0);
+      progress.end(c1.voxel_updates - c0.voxel_updates, cyc1 - cyc0);
+      if (o.check == "scan" || (o.check == "final" && si + 1 == scans.size())) {
+        if (o.check == "scan") progress.message(fmt::format("checking scan {} against OctoMap", si + 1));
+        last_check = run_check(sess, r);
+      }
+    }
+  }
+  if (o.check == "final") progress.message("checked against OctoMap");
+
+  // ---- the map -----------------------------------------------------------------------------
+  const omu::HwCounters fin = drv.counters();
+  std::vector<omu::Leaf> leaves;
+  if (last_check && last_check->walked) {
+    leaves = std::move(last_check->hw_leaves_list);
+    r.nodes = last_check->hw_nodes;
+    r.leaves = last_check->hw_leaves;
+  } else {
+    const omu::TreeStats st = drv.walk_map([&](const omu::Leaf& l) { leaves.push_back(l); });
+    r.nodes = st.nodes;
+    r.leaves = st.leaves;
+  }
+  const auto hw_tree = omu::leaves_to_octree(leaves, o.res, cfg.params);
+  try {
+    QuietStderr quiet(o.quiet);
+    if (!o.ot.empty()) omu::write_ot(*hw_tree, o.ot);
+    if (!o.bt.empty()) omu::write_bt(*hw_tree, o.bt);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "omu-sim: error: %s\n", e.what());
+    return kExitUsage;
+  }
+  if (o.check != "none" && !scans.empty()) {
+    progress.message("running OctoMap with its own ray casting (informational comparison)");
+    const auto own = octomap_own(scans, o.res, o.max_range);
+    const omu::ClassCompare cc = omu::compare_classes(*hw_tree, own->tree());
+    r.own_done = true;
+    r.own_nodes = own->size();
+    r.own_leaves = own->leaves();
+    r.own_acc_leaves = cc.a_leaves;
+    r.own_acc_class_mismatches = cc.a_in_b_class_mismatches;
+    r.own_acc_unknown = cc.a_unknown_in_b;
+    r.own_ref_leaves = cc.b_leaves;
+    r.own_ref_class_mismatches = cc.b_in_a_class_mismatches;
+    r.own_ref_unknown = cc.b_unknown_in_a;
+  }
+
+  // ---- figures -----------------------------------------------------------------------------
+  r.checked = o.check != "none";
+  r.scans = scans.size();
+  r.points = total_points;
+  r.points_rejected = acc.points_rejected;
+  r.rays = acc.rays;
+  r.voxel_updates = acc.voxel_updates;
+  r.cycles = acc.cycles;
+  r.cycles_per_update = acc.voxel_updates ? double(acc.cycles) / double(acc.voxel_updates) : 0.0;
+  for (unsigned p = 0; p < omu::kNumPes; ++p) {
+    const auto& d = acc.pe[p];
+    r.pe_busy.push_back(acc.cycles ? 100.0 * double(d.busy) / double(acc.cycles) : 0.0);
+    r.pe_updates.push_back(d.updates);
+    r.pe_noops.push_back(d.noops);
+    r.pe_prunes.push_back(d.prunes);
+    r.pe_expands.push_back(d.expands);
+    r.pe_refused.push_back(d.refused);
+    r.pe_stall.push_back(d.stall);
+    r.rows_used.push_back(fin.pe[p].rows_hwm);
+    r.rows_now.push_back(fin.pe[p].rows_used);
+    r.prunes += d.prunes;
+    r.expands += d.expands;
+    r.noops += d.noops;
+    r.refused += d.refused;
+  }
+  r.time_s = double(acc.cycles) / (o.clock_ghz * 1e9);
+  if (r.time_s > 0) {
+    r.scans_per_s = double(r.scans) / r.time_s;
+    r.frames_per_s_320x240 = double(r.points) / 76800.0 / r.time_s;
+    r.updates_per_s = double(r.voxel_updates) / r.time_s;
+  }
+  r.hw_errors = drv.errors().to_string();
+  r.assertion_error = sess.dut().error();
+  r.sim_wall_s = sim_wall;
+
+  std::vector<std::string> fails;
+  if (r.mismatches) fails.push_back(fmt::format("{} mismatches against OctoMap", r.mismatches));
+  if (r.refused)
+    fails.push_back(fmt::format("{} updates refused: a PE memory is full (PE_ROWS_HWM reached {} rows); rebuild with "
+                                "more rows: cmake -DOMU_SIM_ROWS=<N>",
+                                r.refused, kBuiltRows));
+  if (r.assertion_error) fails.push_back("an RTL assertion fired (see the simulator's messages above)");
+  if (!fails.empty()) {
+    r.exit_code = kExitMismatch;
+    r.result = "FAIL: " + fails[0];
+    for (size_t i = 1; i < fails.size(); ++i) r.result += "; " + fails[i];
+  } else {
+    r.exit_code = kExitOk;
+    r.result = r.checked ? "PASS: the accelerator's map equals OctoMap's" : "NOT CHECKED (--check none)";
+  }
+  r.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+
+  std::fputs(omu::format_text(r).c_str(), stdout);
+  std::fflush(stdout);
+  if (!o.json.empty()) {
+    std::ofstream j(o.json, std::ios::trunc);
+    j << omu::format_json(r);
+    if (!j.flush()) {
+      std::fprintf(stderr, "omu-sim: error: %s: writing the JSON report failed\n", o.json.c_str());
+      return kExitUsage;
+    }
+  }
+  return r.exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  try {
+    o = parse_args(argc, argv);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "omu-sim: error: %s\n%s(omu-sim --help for details)\n", e.what(), kUsage);
+    return kExitUsage;
+  }
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "omu-sim: simulation failed: %s\n", e.what());
+    return kExitMismatch;
+  }
+}
