@@ -18,8 +18,8 @@ DEB_PKGS := build-essential cmake ccache python3 bzip2 \
             verilator yosys gtkwave \
             liboctomap-dev octomap-tools libpcl-dev libfmt-dev libgtest-dev
 
-# Top modules linted on their own, in file-list order; synthesized: every top whose logic is
-# not already contained in a later one (omu_top contains omu_core).
+# Top modules linted on their own, in file-list order. SYNTH_TOPS get both synthesis flows;
+# omu_top (which contains all of them) gets the memory-inference flow only (see synth).
 TOPS := omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu_core omu_top
 SYNTH_TOPS ?= omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu_core
 
