@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -382,10 +383,7 @@ int run(const Options& o) {
       const size_t last = std::min(total, o.scans.last);
       r.scan_range = fmt::format("{}:{}", o.scans.first, last);
     }
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "omu-sim: error: %s\n", e.what());
-    return kExitUsage;
-  } catch (const std::runtime_error& e) {
+  } catch (const std::runtime_error& e) {  // InputError, reader errors
     std::fprintf(stderr, "omu-sim: error: %s\n", e.what());
     return kExitUsage;
   }

@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -137,7 +139,7 @@ TEST(OmuSim, BadInputFiles) {
   struct Case {
     std::string args, file, msg;
   };
-  const std::vector<Case> cases = {
+  std::vector<Case> cases = {
       {q(dir.path("missing.pcd")), "missing.pcd", "cannot open"},
       {q(dir.path("missing.graph")), "missing.graph", "cannot open"},
       {q(dir.path("empty.pcd")), "empty.pcd", "empty file"},
@@ -162,6 +164,20 @@ TEST(OmuSim, BadInputFiles) {
       {q(dir.path("full.pcd")) + " --json /nonexistent/dir/r.json", "/nonexistent/dir/r.json", "cannot open for writing"},
       {q(dir.path("full.pcd")) + " --ot /nonexistent/dir/m.ot", "/nonexistent/dir/m.ot", "cannot open for writing"},
   };
+  for (const char* m : {"missing.ply", "missing.txt", "missing.dat", "missing.dat.bz2"})
+    cases.push_back({q(dir.path(m)), m, "cannot open"});
+  if (const char* d = std::getenv("OMU_DATA")) {
+    const std::string g = std::string(d) + "/octomap/spherical_scan.graph";
+    if (std::ifstream(g).good()) {
+      omu::test::truncate_copy(g, dir.path("cut.graph"), 0.7);
+      cases.push_back({q(dir.path("cut.graph")), "cut.graph", "truncated .graph"});
+    }
+  }
+  write_file(dir.path("empty.dat.bz2"), "");
+  cases.push_back({q(dir.path("empty.dat.bz2")), "empty.dat.bz2", "empty file"});
+  write_file(dir.path("short.pcd"), "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\n"
+                                    "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n1 2 3\n4 5\n");
+  cases.push_back({q(dir.path("short.pcd")), "short.pcd", "line 12: 2 values"});
   for (const auto& c : cases) {
     SCOPED_TRACE(c.args);
     const auto r = sim(dir, c.args);
