@@ -2,22 +2,22 @@
 # SPDX-License-Identifier: Apache-2.0
 
 # omu_sim: what every testbench links: the Dut<> template, the event log (DPI), test helpers.
-add_library(omu_sim STATIC src/events.cpp src/test_util.cpp)
+add_library(omu_sim STATIC src/sim/events.cpp src/sim/test_util.cpp)
 target_include_directories(omu_sim PUBLIC include ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
 target_link_libraries(omu_sim PUBLIC GTest::gtest)
 
 # omu_model: bit-exact C++ models of the RTL (no Verilator, no OctoMap).
-add_library(omu_model STATIC src/pe_model.cpp src/ray_model.cpp)
+add_library(omu_model STATIC src/model/pe_model.cpp src/model/ray_model.cpp)
 target_include_directories(omu_model PUBLIC include)
-target_sources(omu_model PRIVATE src/core_model.cpp)
+target_sources(omu_model PRIVATE src/model/core_model.cpp)
 
 # omu_ref: OctoMap reference helpers (key streams from real scans, tree comparison).
-add_library(omu_ref STATIC src/octomap_ref.cpp)
+add_library(omu_ref STATIC src/ref/octomap_ref.cpp)
 target_include_directories(omu_ref PUBLIC include ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(omu_ref PUBLIC omu_model ${OCTOMAP_LIBRARIES} fmt::fmt)
 
 # omu_driver: the host driver (AXI4-Lite register programming), no Verilator dependency.
-add_library(omu_driver STATIC src/driver.cpp src/mmio.cpp)
+add_library(omu_driver STATIC src/driver/driver.cpp src/driver/mmio.cpp)
 target_include_directories(omu_driver PUBLIC include)
 target_link_libraries(omu_driver PUBLIC omu_model)
 
@@ -27,13 +27,13 @@ target_link_libraries(omu_driver PUBLIC omu_model)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 
 # omu_readers: .graph / scan.dat (through omu_ref), PCD / PLY (PCL, in readers_pcl.cpp only),
-# scan lists, --updates files. PCL stays private: omu/readers.h does not include it.
-add_library(omu_readers STATIC src/readers.cpp src/readers_pcl.cpp)
+# scan lists, --updates files. PCL stays private: omu/io/readers.h does not include it.
+add_library(omu_readers STATIC src/io/readers.cpp src/io/readers_pcl.cpp)
 target_include_directories(omu_readers PUBLIC include)
 target_link_libraries(omu_readers PUBLIC omu_ref fmt::fmt PRIVATE pcl_common pcl_io)
 
 # omu_session: Mirror (AccelModel + OctoMap on the model's keys), checks, map export, report.
-add_library(omu_session STATIC src/sim_check.cpp src/map_export.cpp src/sim_report.cpp)
+add_library(omu_session STATIC src/check/sim_check.cpp src/io/map_export.cpp src/check/sim_report.cpp)
 target_include_directories(omu_session PUBLIC include)
 target_link_libraries(omu_session PUBLIC omu_driver omu_ref omu_model fmt::fmt)
 

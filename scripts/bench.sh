@@ -72,7 +72,7 @@ fi
 mkdir -p "$OUT"
 
 # ---- 2. workloads ------------------------------------------------------------------------------
-src_hash=$(cat harness/src/scangen.cpp harness/include/omu/scangen.h harness/tools/omu_scangen.cpp | md5sum | cut -d' ' -f1)
+src_hash=$(cat harness/src/scangen/scangen.cpp harness/include/omu/scangen/scangen.h harness/tools/omu_scangen.cpp | md5sum | cut -d' ' -f1)
 for w in "${WORKLOADS[@]}"; do
   args=(--preset "$w" --data-dir "$DATA")
   nscans_var="BENCH_SCANS_${w^^}"

@@ -441,7 +441,7 @@ def main():
         "The paper's input scan graphs (OctoMap 3D scan dataset) are not available; the published final maps of the "
         "same three environments are (`../shared/data/octomap_dataset_maps/{fr_079,fr_campus,new_college}.bt`, "
         "see `../shared/data/PROVENANCE.md`). `build/omu-scangen --preset NAME` (harness/tools/omu_scangen.cpp, "
-        "harness/src/scangen.cpp) turns each into a scan graph:\n"
+        "harness/src/scangen/scangen.cpp) turns each into a scan graph:\n"
     )
     L.append(
         "- **Trajectory through free space.** The map is rasterised at its resolution; each column's ground is its "

@@ -6,7 +6,7 @@
 Reads rtl/reg/omu_regs.json, validates it, and writes (deterministically):
   rtl/reg/omu_reg_pkg.sv          package omu_reg_pkg: offsets, reset values, reg2hw_t/hw2reg_t
   rtl/reg/omu_regs.sv             module omu_regs: AXI4-Lite slave (omu_axil_slave) + register file
-  harness/include/omu/omu_regs.h  namespace omu::regs: offsets, fields, resets, register table
+  harness/include/omu/driver/omu_regs.h  namespace omu::regs: offsets, fields, resets, register table
   docs/registers.md               the programmer's reference
 
 Usage:
@@ -40,7 +40,7 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 JSON_REL = "rtl/reg/omu_regs.json"
 OUT_PKG = "rtl/reg/omu_reg_pkg.sv"
 OUT_RTL = "rtl/reg/omu_regs.sv"
-OUT_HDR = "harness/include/omu/omu_regs.h"
+OUT_HDR = "harness/include/omu/driver/omu_regs.h"
 OUT_DOC = "docs/registers.md"
 OUTPUTS = (OUT_PKG, OUT_RTL, OUT_HDR, OUT_DOC)
 
@@ -630,7 +630,7 @@ def gen_rtl(rm):
     o = []
     o.append(comment_block("//", HEADER_LINES))
     o.append("""//
-// omu_regs: the OMU register file behind an AXI4-Lite slave (rtl/omu_axil_slave.sv).
+// omu_regs: the OMU register file behind an AXI4-Lite slave (rtl/reg/omu_axil_slave.sv).
 // The register map and the access rules are in docs/registers.md.
 //
 // Ports
@@ -1030,7 +1030,7 @@ module omu_regs (
 
 
 # ------------------------------------------------------------------------------------------
-# harness/include/omu/omu_regs.h
+# harness/include/omu/driver/omu_regs.h
 # ------------------------------------------------------------------------------------------
 def hexw(v, w=8):
     return "0x%0*x" % (w, v)
@@ -1183,7 +1183,7 @@ def gen_doc(rm):
 
 The host programs OMU through a %d-byte AXI4-Lite slave (`omu_regs`, 32-bit data). This page
 is generated from `rtl/reg/omu_regs.json`, like the RTL package `omu_reg_pkg`, the register
-file `rtl/reg/omu_regs.sv` and the C++ header `harness/include/omu/omu_regs.h` (`omu::regs`).
+file `rtl/reg/omu_regs.sv` and the C++ header `harness/include/omu/driver/omu_regs.h` (`omu::regs`).
 
 ## Access rules
 

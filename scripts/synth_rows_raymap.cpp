@@ -11,7 +11,7 @@
 //
 // INPUT: an OctoMap ScanGraph (.graph) or a text file of "x y z" lines (one scan, sensor at
 // the origin, as OctoMap's scan.dat). Semantics: OMU's ray semantics, the same stream as
-// harness/src/octomap_ref.cpp ray_updates(): for every point in order, a miss for every
+// harness/src/ref/octomap_ref.cpp ray_updates(): for every point in order, a miss for every
 // voxel of computeRayKeys(origin, end), then a hit for the end voxel; a point farther than
 // --max-range gives a ray truncated at that range and no hit (as insertPointCloud). The
 // tree is updated with updateNode(key, occupied) (OctoMap prunes 8 equal children at once,

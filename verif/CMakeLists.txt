@@ -1,13 +1,14 @@
 # Copyright 2026 The OMU Authors
 # SPDX-License-Identifier: Apache-2.0
+#
+# RTL testbenches, one folder per RTL block (mirroring rtl/), and the host-software tests
+# apart in host/.
+add_subdirectory(sram)
 add_subdirectory(prim)
-add_subdirectory(ref)
+add_subdirectory(fp)
+add_subdirectory(ray)
+add_subdirectory(reg)
 add_subdirectory(pe)
 add_subdirectory(core)
-add_subdirectory(ray)
-add_subdirectory(regs)
 add_subdirectory(top)
-add_subdirectory(sim)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scangen/CMakeLists.txt)
-  add_subdirectory(scangen)
-endif()
+add_subdirectory(host)

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "omu/scangen.h"
+#include "omu/scangen/scangen.h"
 
 namespace {
 

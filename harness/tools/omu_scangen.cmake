@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: Apache-2.0
 #
 # The benchmark tools of issue 6 (docs/performance.md), included from harness/CMakeLists.txt:
-#   omu_scangen        the virtual range sensor library (harness/src/scangen.cpp), unit-tested in
-#                      verif/scangen;
+#   omu_scangen        the virtual range sensor library (harness/src/scangen/scangen.cpp), unit-tested in
+#                      verif/host;
 #   omu-scangen        writes .graph workloads from the published OctoMap maps;
 #   omu-octomap-bench  the CPU baseline: OctoMap on the same .graph, ray form and insertPointCloud.
 if(DEFINED OMU_DATA_DIR)
@@ -12,7 +12,7 @@ else()
   get_filename_component(_omu_scangen_data ${CMAKE_SOURCE_DIR}/../shared/data ABSOLUTE)
 endif()
 
-add_library(omu_scangen STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/scangen.cpp)
+add_library(omu_scangen STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/scangen/scangen.cpp)
 target_include_directories(omu_scangen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(omu_scangen PUBLIC ${OCTOMAP_LIBRARIES} fmt::fmt)
 

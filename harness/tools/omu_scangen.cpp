@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "omu/scangen.h"
+#include "omu/scangen/scangen.h"
 
 #ifndef OMU_SCANGEN_DATA_DIR
 #define OMU_SCANGEN_DATA_DIR "../shared/data"

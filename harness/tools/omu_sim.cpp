@@ -23,11 +23,11 @@
 #include <vector>
 
 #include "Vomu_top.h"
-#include "omu/map_export.h"
-#include "omu/octomap_ref.h"
-#include "omu/readers.h"
-#include "omu/sim_report.h"
-#include "omu/sim_session.h"
+#include "omu/io/map_export.h"
+#include "omu/ref/octomap_ref.h"
+#include "omu/io/readers.h"
+#include "omu/check/sim_report.h"
+#include "omu/sim/sim_session.h"
 
 #ifndef OMU_SIM_ROWS
 #error "OMU_SIM_ROWS (the -GRows value omu_top was verilated with) must be defined"

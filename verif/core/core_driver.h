@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "omu/core_model.h"
-#include "omu/dut.h"
+#include "omu/model/core_model.h"
+#include "omu/sim/dut.h"
 #include "pe_driver.h"
 
 namespace omu::tb {

@@ -12,7 +12,7 @@
 
 #include "Vomu_core.h"
 #include "core_driver.h"
-#include "omu/octomap_ref.h"
+#include "omu/ref/octomap_ref.h"
 
 using omu::Key;
 using omu::tb::Pattern;

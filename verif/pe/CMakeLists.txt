@@ -17,3 +17,8 @@ omu_add_tb(test_pe_memfull TOP omu_pe
   LIBS omu_model)
 target_compile_definitions(test_pe_memfull PRIVATE OMU_PE_ROWS=64)
 target_include_directories(test_pe_memfull PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# omu_prune_stack at a small depth: random push/pop against a std::vector golden model.
+omu_add_tb(test_stack TOP omu_prune_stack SOURCES test_prune_stack.cpp
+  ARGS -GDepth=16 -GWidth=12 TIMEOUT 60)
+target_compile_definitions(test_stack PRIVATE OMU_STACK_DEPTH=16 OMU_STACK_WIDTH=12)

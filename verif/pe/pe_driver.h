@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "omu/dut.h"
-#include "omu/pe_model.h"
+#include "omu/sim/dut.h"
+#include "omu/model/pe_model.h"
 
 namespace omu::tb {
 

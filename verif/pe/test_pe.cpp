@@ -12,7 +12,7 @@
 #include <random>
 
 #include "Vomu_pe.h"
-#include "omu/events.h"
+#include "omu/sim/events.h"
 #include "pe_driver.h"
 
 using omu::Key;

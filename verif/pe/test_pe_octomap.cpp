@@ -17,8 +17,8 @@
 #include <unordered_set>
 
 #include "Vomu_pe.h"
-#include "omu/events.h"
-#include "omu/octomap_ref.h"
+#include "omu/sim/events.h"
+#include "omu/ref/octomap_ref.h"
 #include "pe_driver.h"
 
 using omu::Key;

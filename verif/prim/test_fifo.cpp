@@ -17,7 +17,7 @@
 #include <tuple>
 
 #include "Vomu_fifo.h"
-#include "omu/dut.h"
+#include "omu/sim/dut.h"
 
 #ifndef OMU_FIFO_DEPTH
 #error "OMU_FIFO_DEPTH must match -GDepth (set in CMakeLists.txt)"

@@ -29,19 +29,3 @@ omu_add_tb(test_ray_caster_f16 TOP omu_ray_caster
 target_include_directories(test_ray_caster_f16 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_ray_caster_f16 PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data"
   OMU_RAY_FRACW=16 OMU_RAY_TIE=0)
-
-# test_ray_unit_<unit>: each float / fixed-point unit of the ray caster as its own top, against
-# the model's soft-float and the host FPU (one executable per unit, test_ray_units.cpp).
-# Entries are unit:id:suite (the id selects the unit in the source, the suite names its test).
-foreach(_entry fadd:1:RayUnitFadd fmul:2:RayUnitFmul fdiv:3:RayUnitFdiv fsqrt:4:RayUnitFsqrt
-               f2fix:5:RayUnitF2fix fle_sq:6:RayUnitFleSq)
-  string(REPLACE ":" ";" _f ${_entry})
-  list(GET _f 0 _u)
-  list(GET _f 1 _id)
-  list(GET _f 2 _suite)
-  omu_add_tb(test_ray_unit_${_u} TOP omu_ray_${_u}
-    SOURCES test_ray_units.cpp
-    LIBS omu_model)
-  target_include_directories(test_ray_unit_${_u} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(test_ray_unit_${_u} PRIVATE OMU_RAY_UNIT=${_id} OMU_RAY_UNIT_SUITE=${_suite})
-endforeach()

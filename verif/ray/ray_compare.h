@@ -34,8 +34,8 @@
 #include <string>
 #include <vector>
 
-#include "omu/pe_model.h"
-#include "omu/ray_model.h"
+#include "omu/model/pe_model.h"
+#include "omu/model/ray_model.h"
 
 namespace omu::raytest {
 

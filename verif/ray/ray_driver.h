@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "omu/dut.h"
-#include "omu/ray_model.h"
+#include "omu/sim/dut.h"
+#include "omu/model/ray_model.h"
 
 namespace omu::tb {
 

@@ -13,7 +13,7 @@
 #include <limits>
 #include <random>
 
-#include "omu/ray_model.h"
+#include "omu/model/ray_model.h"
 
 namespace omu::raytest {
 

@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "Vomu_ray_caster.h"
-#include "omu/octomap_ref.h"
-#include "omu/ray_model.h"
+#include "omu/ref/octomap_ref.h"
+#include "omu/model/ray_model.h"
 #include "ray_driver.h"
 #include "ray_gen.h"
 

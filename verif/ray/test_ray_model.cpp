@@ -19,8 +19,8 @@
 #include <random>
 #include <vector>
 
-#include "omu/dut.h"  // omu::test_seed
-#include "omu/ray_model.h"
+#include "omu/sim/dut.h"  // omu::test_seed
+#include "omu/model/ray_model.h"
 #include "ray_gen.h"
 
 using omu::f32_bits;

@@ -1,7 +1,7 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// omu::RayCasterModel (the bit-exact model of rtl/omu_ray_caster.sv) against OctoMap's own
+// omu::RayCasterModel (the bit-exact model of rtl/ray/omu_ray_caster.sv) against OctoMap's own
 // computeRayKeys + coordToKeyChecked + the max-range rule of computeUpdate, on millions of
 // random rays by category and on every ray of the real scans. Prints, per category/dataset:
 // rays compared, identical rays, differing keys, and the class of every difference (see
@@ -31,9 +31,9 @@
 #include <string>
 #include <vector>
 
-#include "omu/dut.h"  // omu::test_seed
-#include "omu/octomap_ref.h"
-#include "omu/ray_model.h"
+#include "omu/sim/dut.h"  // omu::test_seed
+#include "omu/ref/octomap_ref.h"
+#include "omu/model/ray_model.h"
 #include "ray_compare.h"
 #include "ray_gen.h"
 

@@ -13,7 +13,7 @@
 #include <limits>
 #include <random>
 
-#include "omu/omu_regs.h"
+#include "omu/driver/omu_regs.h"
 #include "top_harness.h"
 
 using omu::Key;

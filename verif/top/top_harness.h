@@ -4,7 +4,7 @@
 // TopHarness: the verilated omu_top driven only through omu::Driver over AXI4-Lite, with the
 // bit-exact AccelModel and OctoMap (quantised parameters, fed the keys the accelerator
 // produced) mirroring every command. The session and the checks live in the harness library
-// (omu/sim_session.h, omu/sim_check.h, shared with omu-sim); this adds GoogleTest expectations.
+// (omu/sim/sim_session.h, omu/check/sim_check.h, shared with omu-sim); this adds GoogleTest expectations.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "Vomu_top.h"
-#include "omu/octomap_ref.h"
-#include "omu/sim_session.h"
+#include "omu/ref/octomap_ref.h"
+#include "omu/sim/sim_session.h"
 
 namespace omu::tb {
 

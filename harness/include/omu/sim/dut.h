@@ -1,0 +1,151 @@
+// Copyright 2026 The OMU Authors
+// SPDX-License-Identifier: Apache-2.0
+//
+// omu::Dut<Model>: the one simulation harness every OMU testbench uses.
+//
+// It owns the Verilator context and model, drives clk_i/rst_ni, optionally writes an FST
+// trace named after the test (env OMU_TRACE=1, or trace=true), counts cycles, and turns
+// assertion failures ($error/$fatal under --assert) into a queryable error().
+//
+// Timing convention: a testbench sets inputs, may call eval() to settle combinational
+// outputs (e.g. a ready that depends on valid), then calls tick(). tick() produces one
+// rising edge at which the flops sample the inputs; after tick() the outputs show the
+// state after that edge.
+#pragma once
+
+#include <verilated.h>
+#include <verilated_fst_c.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "omu/sim/events.h"
+
+namespace omu {
+
+// Name of the running GoogleTest test ("Suite.Name"), or "sim" outside GoogleTest.
+std::string current_test_name();
+
+// Seed for randomized tests: OMU_SEED from the environment if set, else `fallback`.
+// Printed by the caller so that a failing run can be replayed with OMU_SEED=<seed>.
+uint64_t test_seed(uint64_t fallback);
+
+template <class Model>
+class Dut {
+ public:
+  explicit Dut(std::string name = current_test_name(), bool trace = trace_requested())
+      : name_(std::move(name)), ctx_(std::make_unique<VerilatedContext>()) {
+    ctx_->fatalOnError(false);  // assertion failures set gotError() instead of abort()
+    ctx_->randReset(2);         // randomise uninitialised state (reset bugs show up)
+    ctx_->randSeed(static_cast<int>(test_seed(1) & 0x7fffffff));
+    ctx_->traceEverOn(true);    // so that start_trace() works at any time
+    model_ = std::make_unique<Model>(ctx_.get(), "TOP");
+    if (trace) open_trace();
+    events::bind_cycle_counter(&cycle_);
+    model_->clk_i = 0;
+    model_->rst_ni = 1;
+    model_->eval();
+  }
+
+  Dut(const Dut&) = delete;
+  Dut& operator=(const Dut&) = delete;
+
+  ~Dut() {
+    events::bind_cycle_counter(nullptr);
+    model_->final();
+    stop_trace();
+  }
+
+  Model* operator->() { return model_.get(); }
+  Model& model() { return *model_; }
+  VerilatedContext& context() { return *ctx_; }
+
+  // Settle combinational logic with the current inputs.
+  void eval() { model_->eval(); }
+
+  // One clock cycle: inputs are sampled at the rising edge.
+  void tick() {
+    model_->eval();
+    dump();
+    model_->clk_i = 1;
+    model_->eval();
+    ++cycle_;
+    ctx_->timeInc(kHalfPeriod);
+    dump();
+    model_->clk_i = 0;
+    model_->eval();
+    ctx_->timeInc(kHalfPeriod);
+  }
+
+  void ticks(uint64_t n) {
+    for (uint64_t i = 0; i < n; ++i) tick();
+  }
+
+  // Asynchronous active-low reset held for `cycles` rising edges.
+  void reset(unsigned cycles = 2) {
+    model_->rst_ni = 0;
+    model_->eval();
+    ticks(cycles);
+    model_->rst_ni = 1;
+    model_->eval();
+  }
+
+  // Start an FST trace into `path` now (e.g. for a cycle window); a trace already open is
+  // closed first. stop_trace() closes it. The constructor's trace (OMU_TRACE=1) uses this.
+  void start_trace(const std::string& path) {
+    stop_trace();
+    const std::filesystem::path p(path);
+    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+    trace_path_ = path;
+    fst_ = std::make_unique<VerilatedFstC>();
+    model_->trace(fst_.get(), 99);
+    fst_->open(trace_path_.c_str());
+  }
+  void stop_trace() {
+    if (!fst_) return;
+    fst_->close();
+    fst_.reset();
+    std::printf("[omu] trace written: gtkwave %s\n", trace_path_.c_str());
+  }
+  bool tracing() const { return fst_ != nullptr; }
+  const std::string& trace_path() const { return trace_path_; }
+
+  uint64_t cycle() const { return cycle_; }
+  // True once any assertion or $error fired.
+  bool error() const { return ctx_->gotError(); }
+  const std::string& name() const { return name_; }
+
+ private:
+  static constexpr uint64_t kHalfPeriod = 5;  // 10 time units per cycle
+
+  static bool trace_requested() {
+    const char* v = std::getenv("OMU_TRACE");
+    return v && *v && std::string(v) != "0";
+  }
+
+  void open_trace() {
+    std::filesystem::path dir = "traces";
+    if (const char* d = std::getenv("OMU_TRACE_DIR")) dir = d;
+    std::string file = name_;
+    for (char& c : file)
+      if (c == '/' || c == ' ' || c == ':') c = '_';
+    start_trace((dir / (file + ".fst")).string());
+  }
+
+  void dump() {
+    if (fst_) fst_->dump(ctx_->time());
+  }
+
+  std::string name_;
+  std::unique_ptr<VerilatedContext> ctx_;
+  std::unique_ptr<Model> model_;
+  std::unique_ptr<VerilatedFstC> fst_;
+  std::string trace_path_;
+  uint64_t cycle_ = 0;
+};
+
+}  // namespace omu

@@ -1,0 +1,71 @@
+// Copyright 2026 The OMU Authors
+// SPDX-License-Identifier: Apache-2.0
+//
+// omu_ray_fround: rounds w_i * 2^q_i (sign sign_i) to IEEE-754 binary32, round to nearest
+// even, with gradual underflow (subnormals) and overflow to Inf. Combinational. The one
+// rounding step of the ray caster's float units (omu_ray_fadd, _fmul, _fdiv, _fsqrt); the C++
+// model's sf::round_pack (harness/src/model/ray_model.cpp) is the same algorithm.
+//
+//   w_i == 0 gives a signed zero. The caller passes an exact value or one whose bits below
+//   the rounding position carry a sticky bit ("jamming"), which rounds the same.
+//   q_i is the weight of w_i[0]; its range in OMU is about [-420, 320].
+module omu_ray_fround (
+  input  logic               sign_i,
+  input  logic signed [11:0] q_i,
+  input  logic [63:0]        w_i,
+  output logic [31:0]        y_o
+);
+
+  logic [5:0]         msb;      // position of the leading one of w_i
+  logic signed [12:0] q13;
+  logic signed [12:0] p;        // weight of the leading one
+  logic signed [12:0] lsb;      // weight of the result's last mantissa bit (>= -149)
+  logic signed [12:0] r;        // right shift that brings lsb to bit 0 (<= 0: left shift)
+  logic [24:0]        mant;     // result mantissa before rounding (<= 24 bits)
+  logic               guard, sticky, round_up;
+  logic [24:0]        mant_r;
+  logic [35:0]        packed_v; // {biased exponent, fraction}; >= 0x7f800000: overflow
+
+  always_comb begin
+    msb = '0;
+    for (int k = 0; k < 64; k++) begin
+      if (w_i[k]) msb = 6'(k);
+    end
+  end
+
+  always_comb begin
+    q13 = $signed({q_i[11], q_i});
+    p   = q13 + $signed({7'b0, msb});
+    lsb = (p - 13'sd23 > -13'sd149) ? p - 13'sd23 : -13'sd149;
+    r   = lsb - q13;
+    guard   = 1'b0;
+    sticky  = 1'b0;
+    mant    = '0;
+    if (r <= 0) begin
+      mant    = 25'(w_i << 6'(-r));            // -r <= 23: no bit is lost
+    end else if (r > 13'sd64) begin
+      sticky  = |w_i;
+    end else if (r == 13'sd64) begin
+      guard   = w_i[63];
+      sticky  = |w_i[62:0];
+    end else begin
+      mant    = 25'(w_i >> 6'(r));             // <= 24 bits left
+      guard   = w_i[6'(r - 13'sd1)];
+      sticky  = |(w_i << 7'(13'sd65 - r));     // bits below the guard bit
+    end
+    round_up = guard & (sticky | mant[0]);
+    mant_r   = mant + 25'(round_up);
+    // {biased exponent, fraction} = (lsb + 149) << 23 + mant_r: a normal mantissa carries its
+    // hidden bit into the exponent field, a rounding carry moves to the next binade, and a
+    // subnormal that rounds up to 2^23 becomes the smallest normal, all by this one addition.
+    packed_v = (36'(11'(lsb + 13'sd149)) << 23) + 36'(mant_r);
+    if (w_i == '0) begin
+      y_o = {sign_i, 31'b0};
+    end else if (packed_v >= 36'h07f800000) begin
+      y_o = {sign_i, 8'hff, 23'b0};
+    end else begin
+      y_o = {sign_i, packed_v[30:0]};
+    end
+  end
+
+endmodule : omu_ray_fround

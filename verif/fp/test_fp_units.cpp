@@ -1,0 +1,183 @@
+// Copyright 2026 The OMU Authors
+// SPDX-License-Identifier: Apache-2.0
+//
+// The ray caster's float32 and fixed-point units on their own, each verilated as its own top
+// (verif/ray/CMakeLists.txt builds this file once per unit, OMU_RAY_UNIT selects it), against
+// the C++ model's functions (omu::sf::*, omu::ray_to_fixed) and, for the float operations,
+// the host FPU too: random operands of every class (normal, subnormal, zero, Inf, NaN, near
+// overflow/underflow, close exponents), bit for bit (any NaN counts as equal to any NaN).
+// Replay with the OMU_SEED printed in the output.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "omu/sim/dut.h"
+#include "omu/model/ray_model.h"
+#include "ray_gen.h"
+
+#define OMU_UNIT_FADD 1
+#define OMU_UNIT_FMUL 2
+#define OMU_UNIT_FDIV 3
+#define OMU_UNIT_FSQRT 4
+#define OMU_UNIT_F2FIX 5
+#define OMU_UNIT_FLESQ 6
+
+#if OMU_RAY_UNIT == OMU_UNIT_FADD
+#include "Vomu_ray_fadd.h"
+using V = Vomu_ray_fadd;
+#elif OMU_RAY_UNIT == OMU_UNIT_FMUL
+#include "Vomu_ray_fmul.h"
+using V = Vomu_ray_fmul;
+#elif OMU_RAY_UNIT == OMU_UNIT_FDIV
+#include "Vomu_ray_fdiv.h"
+using V = Vomu_ray_fdiv;
+#elif OMU_RAY_UNIT == OMU_UNIT_FSQRT
+#include "Vomu_ray_fsqrt.h"
+using V = Vomu_ray_fsqrt;
+#elif OMU_RAY_UNIT == OMU_UNIT_F2FIX
+#include "Vomu_ray_f2fix.h"
+using V = Vomu_ray_f2fix;
+#elif OMU_RAY_UNIT == OMU_UNIT_FLESQ
+#include "Vomu_ray_fle_sq.h"
+using V = Vomu_ray_fle_sq;
+#else
+#error "OMU_RAY_UNIT not set"
+#endif
+
+namespace sf = omu::sf;
+using omu::f32_bits;
+using omu::f32_from_bits;
+using omu::raytest::near_f32;
+using omu::raytest::rand_f32;
+
+namespace {
+
+// The combinational units have no clock: a bare context and model instead of omu::Dut.
+struct Comb {
+  Comb() : ctx(std::make_unique<VerilatedContext>()), model(std::make_unique<V>(ctx.get(), "TOP")) {}
+  ~Comb() { model->final(); }
+  V* operator->() { return model.get(); }
+  void eval() { model->eval(); }
+  std::unique_ptr<VerilatedContext> ctx;
+  std::unique_ptr<V> model;
+};
+
+bool same(uint32_t a, uint32_t b) { return (sf::is_nan(a) && sf::is_nan(b)) || a == b; }
+
+struct Counter {
+  uint64_t n = 0, bad = 0;
+  void check(bool ok, const std::string& what) {
+    ++n;
+    if (!ok && bad++ < 10) ADD_FAILURE() << what;
+  }
+};
+
+std::string hex(uint32_t v) {
+  char b[16];
+  std::snprintf(b, sizeof b, "%08x", v);
+  return b;
+}
+
+TEST(OMU_RAY_UNIT_SUITE, MatchesModelAndHost) {
+  const uint64_t seed = omu::test_seed(0x0517);
+  std::printf("[ray] unit %d, seed %llu (replay: OMU_SEED=%llu)\n", OMU_RAY_UNIT, (unsigned long long)seed,
+              (unsigned long long)seed);
+  omu::raytest::Rng r(seed);
+#if OMU_RAY_UNIT == OMU_UNIT_FDIV || OMU_RAY_UNIT == OMU_UNIT_FSQRT
+  omu::Dut<V> dut;
+#else
+  Comb dut;
+#endif
+  Counter c;
+#if OMU_RAY_UNIT == OMU_UNIT_FADD || OMU_RAY_UNIT == OMU_UNIT_FMUL
+  for (int i = 0; i < 1000000; ++i) {
+    const uint32_t a = rand_f32(r), b = (i & 1) ? near_f32(r, a) : rand_f32(r);
+    dut->a_i = a;
+    dut->b_i = b;
+    dut.eval();
+    const uint32_t got = dut->y_o;
+    volatile float fa = f32_from_bits(a), fb = f32_from_bits(b);
+#if OMU_RAY_UNIT == OMU_UNIT_FADD
+    const uint32_t model = sf::add(a, b), host = f32_bits(fa + fb);
+#else
+    const uint32_t model = sf::mul(a, b), host = f32_bits(fa * fb);
+#endif
+    c.check(same(got, model) && same(got, host),
+            "a=" + hex(a) + " b=" + hex(b) + " rtl " + hex(got) + " model " + hex(model) + " host " + hex(host));
+  }
+#elif OMU_RAY_UNIT == OMU_UNIT_FDIV || OMU_RAY_UNIT == OMU_UNIT_FSQRT
+  dut->start_i = 0;
+  dut.reset();
+  for (int i = 0; i < 150000; ++i) {
+    const uint32_t a = rand_f32(r), b = (i & 1) ? near_f32(r, a) : rand_f32(r);
+    dut->a_i = a;
+#if OMU_RAY_UNIT == OMU_UNIT_FDIV
+    dut->b_i = b;
+#endif
+    dut->start_i = 1;
+    dut.tick();
+    dut->start_i = 0;
+    // Scramble the operands: the unit must have latched them.
+    dut->a_i = uint32_t(r());
+#if OMU_RAY_UNIT == OMU_UNIT_FDIV
+    dut->b_i = uint32_t(r());
+#endif
+    unsigned cycles = 1;
+    while (dut->busy_o && cycles < 100) {
+      dut.tick();
+      ++cycles;
+    }
+    const uint32_t got = dut->y_o;
+    volatile float fa = f32_from_bits(a), fb = f32_from_bits(b);
+#if OMU_RAY_UNIT == OMU_UNIT_FDIV
+    const uint32_t model = sf::div(a, b), host = f32_bits(fa / fb);
+#else
+    (void)fb;
+    const uint32_t model = sf::sqrt(a), host = f32_bits(static_cast<float>(std::sqrt(static_cast<double>(fa))));
+#endif
+    c.check(cycles <= 30 && same(got, model) && same(got, host),
+            "a=" + hex(a) + " b=" + hex(b) + " rtl " + hex(got) + " model " + hex(model) + " host " + hex(host) +
+                " cycles " + std::to_string(cycles));
+  }
+  EXPECT_FALSE(dut.error());
+#elif OMU_RAY_UNIT == OMU_UNIT_F2FIX
+  const float scales[] = {5.0f, 10.0f, 20.0f, 12.5f, 0.001f, 1e6f};
+  for (int i = 0; i < 1000000; ++i) {
+    uint32_t cc = rand_f32(r);
+    uint32_t s = f32_bits(scales[r() % 6]);
+    if (i % 3 == 0) cc = f32_bits(std::uniform_real_distribution<float>(-7000.0f, 7000.0f)(r));
+    if (i % 7 == 0) s = rand_f32(r);
+    dut->c_i = cc;
+    dut->scale_i = s;
+    dut.eval();
+    int64_t fx = 0;
+    const bool ok = omu::ray_to_fixed(cc, s, omu::kRayFracW, &fx);
+    const uint64_t mask = (uint64_t(1) << (17 + omu::kRayFracW)) - 1;
+    bool eq = bool(dut->ok_o) == ok;
+    if (ok) eq = eq && (uint64_t(dut->fix_o) == (uint64_t(fx) & mask)) && dut->key_o == omu::ray_fixed_key(fx, omu::kRayFracW);
+    c.check(eq, "c=" + hex(cc) + " scale=" + hex(s) + " rtl ok " + std::to_string(dut->ok_o) + " model ok " +
+                    std::to_string(ok));
+  }
+#elif OMU_RAY_UNIT == OMU_UNIT_FLESQ
+  for (int i = 0; i < 1000000; ++i) {
+    uint32_t m = rand_f32(r) & 0x7fffffffu;
+    if (!sf::is_finite(m) || m == 0) m = 0x41f00000u;
+    uint32_t s = (i & 1) ? near_f32(r, f32_bits(f32_from_bits(m) * f32_from_bits(m))) & 0x7fffffffu
+                         : rand_f32(r) & 0x7fffffffu;
+    dut->s_i = s;
+    dut->m_i = m;
+    dut.eval();
+    const bool model = sf::le_square(s, m);
+    const bool host = std::sqrt(double(f32_from_bits(s))) <= double(f32_from_bits(m));
+    c.check(bool(dut->le_o) == model && model == host, "s=" + hex(s) + " m=" + hex(m));
+  }
+#endif
+  std::printf("[ray] unit %d: %llu operations, %llu mismatches\n", OMU_RAY_UNIT, (unsigned long long)c.n,
+              (unsigned long long)c.bad);
+  EXPECT_EQ(c.bad, 0u);
+}
+
+}  // namespace

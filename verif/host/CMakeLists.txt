@@ -1,0 +1,39 @@
+# Copyright 2026 The OMU Authors
+# SPDX-License-Identifier: Apache-2.0
+
+# Host-software tests (no Verilator model of their own): the OctoMap reference library, the
+# readers, map export, MMIO, the scene generator, and the omu-sim command run as a process.
+# omu-sim on the whole embedded dataset is not a unit test (CI runs `build/omu-sim`).
+function(omu_add_host_test name)
+  cmake_parse_arguments(HT "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${HT_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${HT_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
+  if(NOT HT_TIMEOUT)
+    set(HT_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+    PROPERTIES TIMEOUT ${HT_TIMEOUT} ENVIRONMENT "OMU_DATA=${OMU_DATA_DIR}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+omu_add_host_test(test_mmio SOURCES test_mmio.cpp LIBS omu_driver)
+omu_add_host_test(test_readers SOURCES test_readers.cpp LIBS omu_readers)
+omu_add_host_test(test_map_export SOURCES test_map_export.cpp LIBS omu_session omu_readers)
+omu_add_host_test(test_omu_sim SOURCES test_omu_sim.cpp LIBS omu_session omu_readers TIMEOUT 600)
+add_dependencies(test_omu_sim omu-sim)
+target_compile_definitions(test_omu_sim PRIVATE OMU_SIM_BIN="$<TARGET_FILE:omu-sim>" OMU_SIM_ROWS=${OMU_SIM_ROWS}
+  OMU_REPO_ROOT="${CMAKE_SOURCE_DIR}")
+
+# The OctoMap reference library (loaders, ray streams, Reference, compare). Tests that use
+# shared/data skip when OMU_DATA is unset or the file is missing; the embedded
+# data/scan.dat.bz2 is always there.
+omu_add_host_test(test_octomap_ref SOURCES test_octomap_ref.cpp LIBS omu_ref TIMEOUT 120)
+
+# The virtual range sensor of the benchmarks (harness/src/scangen/scangen.cpp, omu-scangen).
+# Fast: a synthetic corridor map, plus one real-map test on fr_079.bt (skipped without the data).
+if(TARGET omu_scangen)
+  omu_add_host_test(test_scangen SOURCES test_scangen.cpp LIBS omu_scangen TIMEOUT 60)
+endif()

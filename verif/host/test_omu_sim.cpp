@@ -1,0 +1,498 @@
+// Copyright 2026 The OMU Authors
+// SPDX-License-Identifier: Apache-2.0
+//
+// The omu-sim command itself, run as a process on small inputs: bad flags and bad input give
+// a clear message naming the file and exit status 2 (never a crash); --updates and point inputs
+// run end to end with --check final/scan passing; --json has its documented fields; the .ot and
+// .bt it writes equal OctoMap's own map built on the same keys.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "omu/io/map_export.h"
+#include "omu/ref/octomap_ref.h"
+#include "omu/io/readers.h"
+#include "sim_test_util.h"
+
+namespace {
+
+using omu::test::RunResult;
+using omu::test::TempDir;
+using omu::test::write_file;
+
+const std::string kSim = OMU_SIM_BIN;
+
+RunResult sim(const TempDir& dir, const std::string& args) {
+  return omu::test::run(kSim + " " + args, dir.path("run"));
+}
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+
+// A small scan: a wall and a floor patch a few metres from the sensor.
+omu::PointScan small_scan(size_t n, std::array<float, 3> origin, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  omu::PointScan s;
+  s.origin = origin;
+  for (size_t i = 0; i < n; ++i) {
+    if (i % 2)
+      s.points.push_back({origin[0] + 2.5f, origin[1] + 1.5f * u(rng), origin[2] + 0.6f * u(rng)});
+    else
+      s.points.push_back({origin[0] + 1.0f + u(rng), origin[1] + u(rng), origin[2] - 0.5f});
+  }
+  return s;
+}
+
+// "field": value, as written by format_json (one field per line).
+std::string json_value(const std::string& json, const std::string& field) {
+  const std::string k = "\"" + field + "\": ";
+  const size_t p = json.find(k);
+  if (p == std::string::npos) return "<missing>";
+  const size_t e = json.find('\n', p);
+  std::string v = json.substr(p + k.size(), e - p - k.size());
+  if (!v.empty() && v.back() == ',') v.pop_back();
+  return v;
+}
+
+// -------------------------------------------------------------------------------------------
+// Usage errors: exit 2, the message says what is wrong.
+// -------------------------------------------------------------------------------------------
+
+TEST(OmuSim, Help) {
+  TempDir dir;
+  const auto r = sim(dir, "--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* f : {"--res", "--max-range", "--mode", "--pes", "--rows", "--check", "--bt", "--ot", "--json",
+                        "--updates", "--clock-ghz", "--scans", "-q", "--trace", "--trace-cycles", "--trace-at",
+                        "--trace-span"})
+    EXPECT_NE(r.out.find(f), std::string::npos) << f;
+}
+
+TEST(OmuSim, BadFlags) {
+  TempDir dir;
+  write_file(dir.path("u.txt"), "32768 32768 32768 hit\n");
+  const std::string u = q(dir.path("u.txt"));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--bogus", "unknown option \"--bogus\""},
+      {"--res", "--res needs a value"},
+      {"--res abc", "--res expects a number, got \"abc\""},
+      {"--res 0.3", "not exact in float32"},
+      {"--res -1", "must be > 0"},
+      {"--max-range x", "--max-range expects a number"},
+      {"--mode scan", "scan semantics"},
+      {"--mode fast", "unknown mode"},
+      {"--pes 4", "only --pes 8"},
+      {"--pes x", "--pes expects a positive integer"},
+      {"--rows 4096", "built with " + std::to_string(OMU_SIM_ROWS) + " rows per bank"},
+      {"--rows 4096", "cmake -DOMU_SIM_ROWS=4096"},
+      {"--check sometimes", "expected none, final or scan"},
+      {"--scans 5:2", "B must be greater than A"},
+      {"--scans x", "bad scan range"},
+      {"--clock-ghz 0", "--clock-ghz 0: must be > 0"},
+      {"a.pcd b.pcd", "more than one INPUT"},
+      {"a.pcd --updates " + u, "--updates replaces INPUT"},
+      {"--updates " + u + " --scans 0:1", "--scans selects scans of INPUT"},
+      {"--trace-at prune --updates " + u, "give --trace too"},
+      {"--trace t.fst --trace-at bogus", "expected prune, expand, create or refuse"},
+      {"--trace t.fst --trace-at prune@9", "the PE after @ must be 0-7"},
+      {"--trace t.fst --trace-cycles 50:10", "needs A < B"},
+      {"--trace t.fst --trace-cycles 10", "expected A:B"},
+      {"--trace t.fst --trace-cycles 0:9 --trace-at prune", "either --trace-cycles or --trace-at"},
+  };
+  for (const auto& [args, msg] : cases) {
+    SCOPED_TRACE(args);
+    const auto r = sim(dir, args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("omu-sim: error: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(msg), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("usage: omu-sim"), std::string::npos);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+  // --rows equal to the build is accepted.
+  const auto ok = sim(dir, "--rows " + std::to_string(OMU_SIM_ROWS) + " -q --check none --updates " + u);
+  EXPECT_EQ(ok.status, 0) << ok.err;
+}
+
+// -------------------------------------------------------------------------------------------
+// Bad input files: exit 2, the message names the file and the problem; no crash.
+// -------------------------------------------------------------------------------------------
+
+TEST(OmuSim, BadInputFiles) {
+  TempDir dir;
+  const omu::PointScan s = small_scan(300, {0, 0, 0}, 1);
+  omu::write_pcd(dir.path("full.pcd"), s, true);
+  omu::write_ply(dir.path("full.ply"), s, true);
+  omu::test::truncate_copy(dir.path("full.pcd"), dir.path("cut.pcd"), 0.5);
+  omu::test::truncate_copy(dir.path("full.ply"), dir.path("cut.ply"), 0.5);
+  omu::test::truncate_copy(std::string(OMU_REPO_DATA) + "/scan.dat.bz2", dir.path("cut.dat.bz2"), 0.3);
+  for (const char* e : {"empty.pcd", "empty.ply", "empty.graph", "empty.dat", "empty.txt"}) write_file(dir.path(e), "");
+  write_file(dir.path("bad.pcd"), "garbage\n");
+  write_file(dir.path("bad.ply"), "garbage\n");
+  write_file(dir.path("bad.graph"), std::string("\x05\x00\x00\x00", 4) + std::string(50, 'x'));
+  write_file(dir.path("bad.dat"), "1 2 3\n1 2 three\n");
+  write_file(dir.path("bad.txt"), "full.pcd 0 0 0 1 0 0 0\nfull.pcd 0 0 0 0 0 0 0\n");
+  write_file(dir.path("missing_entry.txt"), "nothere.ply 0 0 0 1 0 0 0\n");
+  write_file(dir.path("scan.xyz"), "1 2 3\n");
+  write_file(dir.path("u_bad.txt"), "1 2 3 hit\n4 5 6 maybe\n");
+  write_file(dir.path("u_empty.txt"), "# no updates\n");
+  struct Case {
+    std::string args, file, msg;
+  };
+  std::vector<Case> cases = {
+      {q(dir.path("missing.pcd")), "missing.pcd", "cannot open"},
+      {q(dir.path("missing.graph")), "missing.graph", "cannot open"},
+      {q(dir.path("empty.pcd")), "empty.pcd", "empty file"},
+      {q(dir.path("empty.ply")), "empty.ply", "empty file"},
+      {q(dir.path("empty.graph")), "empty.graph", "empty file"},
+      {q(dir.path("empty.dat")), "empty.dat", "empty file"},
+      {q(dir.path("empty.txt")), "empty.txt", "empty file"},
+      {q(dir.path("cut.pcd")), "cut.pcd", ""},
+      {q(dir.path("cut.ply")), "cut.ply", ""},
+      {q(dir.path("cut.dat.bz2")), "cut.dat.bz2", "truncated"},
+      {q(dir.path("bad.pcd")), "bad.pcd", "malformed"},
+      {q(dir.path("bad.ply")), "bad.ply", "malformed"},
+      {q(dir.path("bad.graph")), "bad.graph", ".graph"},
+      {q(dir.path("bad.dat")), "bad.dat", "malformed line 2"},
+      {q(dir.path("bad.txt")), "bad.txt:2", "unit quaternion"},
+      {q(dir.path("missing_entry.txt")), "missing_entry.txt:1", "nothere.ply: cannot open"},
+      {q(dir.path("scan.xyz")), "scan.xyz", "unknown input format"},
+      {q(dir.path("full.pcd")) + " --scans 1:", "full.pcd", "selects no scan"},
+      {"--updates " + q(dir.path("u_bad.txt")), "u_bad.txt:2", "expected \"hit\" or \"miss\""},
+      {"--updates " + q(dir.path("u_empty.txt")), "u_empty.txt", "no updates"},
+      {"--updates " + q(dir.path("u_none.txt")), "u_none.txt", "cannot open"},
+      {q(dir.path("full.pcd")) + " --json /nonexistent/dir/r.json", "/nonexistent/dir/r.json", "cannot open for writing"},
+      {q(dir.path("full.pcd")) + " --ot /nonexistent/dir/m.ot", "/nonexistent/dir/m.ot", "cannot open for writing"},
+  };
+  for (const char* m : {"missing.ply", "missing.txt", "missing.dat", "missing.dat.bz2"})
+    cases.push_back({q(dir.path(m)), m, "cannot open"});
+  if (const char* d = std::getenv("OMU_DATA")) {
+    const std::string g = std::string(d) + "/octomap/spherical_scan.graph";
+    if (std::ifstream(g).good()) {
+      omu::test::truncate_copy(g, dir.path("cut.graph"), 0.7);
+      cases.push_back({q(dir.path("cut.graph")), "cut.graph", "truncated .graph"});
+    }
+  }
+  write_file(dir.path("empty.dat.bz2"), "");
+  cases.push_back({q(dir.path("empty.dat.bz2")), "empty.dat.bz2", "empty file"});
+  write_file(dir.path("short.pcd"), "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\n"
+                                    "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n1 2 3\n4 5\n");
+  cases.push_back({q(dir.path("short.pcd")), "short.pcd", "line 12: 2 values"});
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.args);
+    const auto r = sim(dir, c.args);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("omu-sim: error: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.file), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.msg), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << "no report for bad input: " << r.out;
+  }
+}
+
+// -------------------------------------------------------------------------------------------
+// End to end
+// -------------------------------------------------------------------------------------------
+
+// Direct updates through VOX_*: blocks of 8 voxels driven to the clamp (pruning), a pruned block
+// split again (expanding), scattered hits and misses.
+std::vector<omu::KeyUpdate> update_stream() {
+  std::vector<omu::KeyUpdate> u;
+  auto block = [&](uint16_t x, uint16_t y, uint16_t z, bool hit, int times) {
+    for (int t = 0; t < times; ++t)
+      for (unsigned i = 0; i < 8; ++i)
+        u.push_back({omu::Key{uint16_t(x + (i & 1)), uint16_t(y + ((i >> 1) & 1)), uint16_t(z + ((i >> 2) & 1))}, hit});
+  };
+  block(32768, 32768, 32768, true, 6);   // clamps at 3.51: 8 equal leaves, pruned
+  block(32000, 33000, 32770, false, 6);  // clamps at -2: pruned
+  u.push_back({omu::Key{32769, 32768, 32768}, false});  // inside the pruned block: expand
+  std::mt19937 rng(7);
+  for (int i = 0; i < 300; ++i)
+    u.push_back({omu::Key{uint16_t(32700 + rng() % 150), uint16_t(32700 + rng() % 150), uint16_t(32760 + rng() % 20)},
+                 (rng() % 3) == 0});
+  return u;
+}
+
+TEST(OmuSim, UpdatesEndToEndWithExportAndJson) {
+  TempDir dir;
+  const auto ups = update_stream();
+  std::ostringstream f;
+  f << "# kx ky kz hit|miss\n";
+  for (const auto& x : ups) f << x.key.x << " " << x.key.y << " " << x.key.z << " " << (x.hit ? "hit" : "miss") << "\n";
+  write_file(dir.path("u.txt"), f.str());
+  const std::string ot = dir.path("m.ot"), bt = dir.path("m.bt"), js = dir.path("r.json");
+  const auto r = sim(dir, "--updates " + q(dir.path("u.txt")) + " --check final --ot " + q(ot) + " --bt " + q(bt) +
+                              " --json " + q(js));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
+
+  const std::string j = omu::test::read_file(js);
+  for (const char* k : {"scans", "points", "rays", "voxel_updates", "cycles", "cycles_per_update", "nodes", "leaves",
+                        "voxels_compared", "mismatches", "pe_busy", "rows_used", "prunes", "expands", "time_s",
+                        "scans_per_s", "frames_per_s_320x240", "exit_code", "result", "octomap_own_raycast"})
+    EXPECT_NE(json_value(j, k), "<missing>") << k << " in\n" << j;
+  EXPECT_EQ(json_value(j, "voxel_updates"), std::to_string(ups.size()));
+  EXPECT_EQ(json_value(j, "direct_updates"), std::to_string(ups.size()));
+  EXPECT_EQ(json_value(j, "mismatches"), "0");
+  EXPECT_EQ(json_value(j, "exit_code"), "0");
+  EXPECT_NE(json_value(j, "prunes"), "0");
+  EXPECT_NE(json_value(j, "expands"), "0");
+  EXPECT_EQ(json_value(j, "pe_busy").front(), '[');
+  const std::string rows_used = json_value(j, "rows_used");
+  EXPECT_EQ(std::count(rows_used.begin(), rows_used.end(), ','), 7) << rows_used;  // 8 PEs
+
+  // OctoMap's own map on the same keys (quantised parameters).
+  auto ref = omu::ref::Reference::quantized(0.2, omu::default_params());
+  for (const auto& x : ups) ref.apply({x.key, x.hit});
+  EXPECT_EQ(json_value(j, "nodes"), std::to_string(ref.size()));
+  EXPECT_EQ(json_value(j, "leaves"), std::to_string(ref.leaves()));
+  EXPECT_EQ(json_value(j, "voxels_compared"), std::to_string(ref.leaves()));
+  const auto ot_back = omu::read_octree_file(ot);
+  EXPECT_EQ(ot_back->size(), ref.size());
+  EXPECT_EQ(ot_back->getNumLeafNodes(), ref.leaves());
+  for (auto it = ref.tree().begin_leafs(), e = ref.tree().end_leafs(); it != e; ++it) {
+    const octomap::OcTreeNode* n = ot_back->search(it.getKey(), it.getDepth());
+    ASSERT_NE(n, nullptr);
+    EXPECT_EQ(n->getLogOdds(), it->getLogOdds());
+  }
+  std::ostringstream ref_ot;
+  ref.tree().write(ref_ot);
+  EXPECT_EQ(omu::test::read_file(ot), ref_ot.str()) << ".ot differs from OctoMap's own";
+  octomap::OcTree ref_copy(ref.tree());
+  std::ostringstream ref_bt;
+  ref_copy.writeBinary(ref_bt);
+  EXPECT_EQ(omu::test::read_file(bt), ref_bt.str()) << ".bt differs from OctoMap's own";
+  const auto bt_back = omu::read_octree_file(bt);
+  EXPECT_EQ(bt_back->size(), ref_copy.size());
+  for (auto it = ref.tree().begin_leafs(), e = ref.tree().end_leafs(); it != e; ++it) {
+    const octomap::OcTreeNode* n = bt_back->search(it.getKey());
+    ASSERT_NE(n, nullptr);
+    EXPECT_EQ(bt_back->isNodeOccupied(n), ref.tree().isNodeOccupied(*it));
+  }
+}
+
+TEST(OmuSim, PointCloudWithNanPoints) {
+  TempDir dir;
+  omu::PointScan s = small_scan(240, {0.1f, 0.2f, 0.3f}, 3);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (size_t i = 0; i < 5; ++i) s.points[10 + 20 * i][i % 3] = nan;
+  omu::write_pcd(dir.path("s.pcd"), s, false);
+  const std::string js = dir.path("r.json");
+  const auto r = sim(dir, q(dir.path("s.pcd")) + " --json " + q(js) + " --max-range 2.4");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const std::string j = omu::test::read_file(js);
+  EXPECT_EQ(json_value(j, "points"), "240");
+  EXPECT_EQ(json_value(j, "points_rejected"), "5");  // NaN points pass through and the accelerator rejects them
+  EXPECT_EQ(json_value(j, "rays"), "235");
+  EXPECT_EQ(json_value(j, "mismatches"), "0");
+  EXPECT_EQ(json_value(j, "max_range"), "2.4");
+  EXPECT_NE(r.out.find("point_nan"), std::string::npos) << r.out;  // ERR flags in the report
+  EXPECT_NE(r.out.find("vs OctoMap's own ray casting"), std::string::npos);
+  // Not a terminal: plain progress lines on stderr.
+  EXPECT_NE(r.err.find("omu-sim: scan 1/1: 240 points"), std::string::npos) << r.err;
+}
+
+TEST(OmuSim, ListOfPlyScansCheckedAfterEachScan) {
+  TempDir dir;
+  omu::write_ply(dir.path("a.ply"), small_scan(120, {0, 0, 0}, 5), true);
+  omu::write_ply(dir.path("b.ply"), small_scan(120, {0, 0, 0}, 6), false);
+  write_file(dir.path("seq.list"), "# two scans\na.ply 0 0 0 1 0 0 0\nb.ply 0.5 0.3 0 0.9238795 0 0 0.3826834\n");
+  const std::string js = dir.path("r.json");
+  const auto r = sim(dir, q(dir.path("seq.list")) + " --check scan -q --json " + q(js));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const std::string j = omu::test::read_file(js);
+  EXPECT_EQ(json_value(j, "scans"), "2");
+  EXPECT_EQ(json_value(j, "checks_run"), "2");
+  EXPECT_EQ(json_value(j, "mismatches"), "0");
+  EXPECT_TRUE(r.err.empty()) << "-q prints no progress: " << r.err;
+  // The second scan alone.
+  const auto r2 = sim(dir, q(dir.path("seq.list")) + " --scans 1:2 -q --json " + q(js));
+  ASSERT_EQ(r2.status, 0) << r2.out << r2.err;
+  EXPECT_EQ(json_value(omu::test::read_file(js), "scans"), "1");
+  EXPECT_EQ(json_value(omu::test::read_file(js), "scan_range"), "\"1:2\"");
+}
+
+// A PE memory that fills up: random keys in octant 0 need a new path (about 14 rows) each, so a
+// few thousand updates exhaust PE 0's rows. The check still passes (OctoMap does not get the
+// refused updates), but the run fails with exit status 1 and says why.
+TEST(OmuSim, MemoryFullIsAFailure) {
+  TempDir dir;
+  std::mt19937_64 rng(11);
+  std::ostringstream f;
+  const int n = int(OMU_SIM_ROWS) / 4;
+  for (int i = 0; i < n; ++i) f << (rng() & 0x7fff) << " " << (rng() & 0x7fff) << " " << (rng() & 0x7fff) << " hit\n";
+  write_file(dir.path("fill.txt"), f.str());
+  const std::string js = dir.path("r.json");
+  const auto r = sim(dir, "--updates " + q(dir.path("fill.txt")) + " -q --json " + q(js));
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("REFUSED"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("hw errors        overflow"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("FAIL: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cmake -DOMU_SIM_ROWS="), std::string::npos) << r.out;
+  const std::string j = omu::test::read_file(js);
+  EXPECT_EQ(json_value(j, "exit_code"), "1");
+  EXPECT_EQ(json_value(j, "mismatches"), "0");
+  EXPECT_NE(json_value(j, "refused"), "0");
+  EXPECT_EQ(json_value(j, "rows_used").substr(0, 1 + std::to_string(OMU_SIM_ROWS).size()),
+            "[" + std::to_string(OMU_SIM_ROWS));
+}
+
+TEST(OmuSim, CheckNone) {
+  TempDir dir;
+  omu::write_pcd(dir.path("s.pcd"), small_scan(60, {0, 0, 0}, 9), true);
+  const auto r = sim(dir, q(dir.path("s.pcd")) + " --check none -q --clock-ghz 0.5");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("NOT CHECKED"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("at 0.5 GHz"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("vs OctoMap's own"), std::string::npos);
+}
+
+// -------------------------------------------------------------------------------------------
+// Waveforms: --trace with a cycle window, and around the first prune / expand of a PE. The
+// traces are read back with scripts/wave_table.py (gtkwave's fst2vcd), so the test also
+// proves that the event the report names is in the window, at the cycle it names.
+// -------------------------------------------------------------------------------------------
+
+// The eight children of one depth-15 node in octant 7 (PE 7), each hit once: the 8th update
+// makes all siblings equal, and the node is pruned. Then one miss on a child expands it again.
+std::string prune_then_expand_updates() {
+  std::ostringstream f;
+  for (int c = 0; c < 8; ++c)
+    f << (40000 + (c & 1)) << " " << (40002 + ((c >> 1) & 1)) << " " << (40004 + ((c >> 2) & 1)) << " hit\n";
+  f << "40001 40003 40005 miss\n";
+  return f.str();
+}
+
+// "[omu_pe7] cycle 1234 PRUNE ..." -> 1234.
+uint64_t event_cycle(const std::string& ev) {
+  const size_t p = ev.find("cycle ");
+  return p == std::string::npos ? 0 : std::stoull(ev.substr(p + 6));
+}
+
+// Rows of wave_table.py for one PE signal: cycle -> value (hex text).
+std::vector<std::pair<uint64_t, std::string>> wave_rows(const TempDir& dir, const std::string& fst,
+                                                        const std::string& signal) {
+  const auto r = omu::test::run("python3 " + q(std::string(OMU_REPO_ROOT) + "/scripts/wave_table.py") + " " + q(fst) +
+                                    " " + q(signal),
+                                dir.path("wave"));
+  EXPECT_EQ(r.status, 0) << r.err;
+  std::vector<std::pair<uint64_t, std::string>> rows;
+  std::istringstream in(r.out);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::istringstream l(line);
+    uint64_t c;
+    std::string v;
+    if (l >> c >> v) rows.emplace_back(c, v);
+  }
+  return rows;
+}
+
+TEST(OmuSim, TraceAroundTheFirstPruneAndExpand) {
+  TempDir dir;
+  write_file(dir.path("u.txt"), prune_then_expand_updates());
+  const std::string pe7 = "TOP.omu_top.u_core.gen_pe[[]7[]].u_pe.";
+  for (const std::string ev : {"prune", "expand"}) {
+    SCOPED_TRACE(ev);
+    const std::string fst = dir.path(ev + ".fst"), js = dir.path(ev + ".json");
+    const auto r = sim(dir, "--updates " + q(dir.path("u.txt")) + " -q --trace " + q(fst) + " --trace-at " + ev +
+                                "@7 --trace-span 30 --json " + q(js));
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    const std::string j = omu::test::read_file(js);
+    const std::string event = json_value(j, "trace_event");
+    EXPECT_NE(event.find("[omu_pe7]"), std::string::npos) << event;
+    const uint64_t c = event_cycle(event);
+    ASSERT_GT(c, 30u) << event;
+    EXPECT_EQ(json_value(j, "trace_first_cycle"), std::to_string(c - 30));
+    EXPECT_EQ(json_value(j, "trace_end_cycle"), std::to_string(c + 31));
+    EXPECT_NE(r.out.find("trace            " + fst), std::string::npos) << r.out;
+    // The PE's prune / expand strobe is high in exactly one traced cycle: the event's.
+    const auto rows = wave_rows(dir, fst, pe7 + (ev == "prune" ? "inc_prune" : "inc_expand"));
+    ASSERT_FALSE(rows.empty());
+    EXPECT_EQ(rows.front().first, c - 30);
+    EXPECT_EQ(rows.back().first, c + 30);
+    std::vector<uint64_t> high;
+    for (const auto& [cyc, v] : rows)
+      if (v == "1") high.push_back(cyc);
+    ASSERT_EQ(high.size(), 1u);
+    EXPECT_EQ(high[0], c);
+  }
+  // An event the input does not have: a clear error before the run.
+  const auto none = sim(dir, "--updates " + q(dir.path("u.txt")) + " -q --trace " + q(dir.path("x.fst")) +
+                                 " --trace-at refuse");
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("--trace-at refuse: no such event in this input"), std::string::npos) << none.err;
+}
+
+// The GTKWave views of verif/waves/: every signal they name is in a real trace, and the
+// committed files are what scripts/gtkw.py writes (regenerate: scripts/gtkw.py all).
+TEST(OmuSim, WaveViews) {
+  TempDir dir;
+  write_file(dir.path("u.txt"), prune_then_expand_updates());
+  const std::string fst = dir.path("v.fst");
+  ASSERT_EQ(sim(dir, "--updates " + q(dir.path("u.txt")) + " -q --check none --trace " + q(fst) +
+                         " --trace-cycles 60:70")
+                .status,
+            0);
+  const std::string py = "python3 " + q(std::string(OMU_REPO_ROOT) + "/scripts/");
+  const auto listed = omu::test::run(py + "wave_table.py " + q(fst) + " 'TOP*' --list", dir.path("list"));
+  ASSERT_EQ(listed.status, 0) << listed.err;
+  std::set<std::string> in_trace;
+  {
+    std::istringstream in(listed.out);
+    std::string name, rest;
+    while (in >> name && std::getline(in, rest)) in_trace.insert(name);
+  }
+  for (const std::string view : {"names-pe --pe 7", "names-top"}) {
+    const auto n = omu::test::run(py + "gtkw.py " + view, dir.path("names"));
+    ASSERT_EQ(n.status, 0) << n.err;
+    std::istringstream in(n.out);
+    std::string name;
+    size_t count = 0;
+    while (in >> name) {
+      ++count;
+      EXPECT_TRUE(in_trace.count(name)) << view << ": " << name << " is not in the trace";
+    }
+    EXPECT_GT(count, 30u) << view;
+  }
+  const auto gen = omu::test::run(py + "gtkw.py all --outdir " + q(dir.path("")), dir.path("gen"));
+  ASSERT_EQ(gen.status, 0) << gen.err;
+  for (const char* f : {"pe.gtkw", "pe_unit.gtkw", "top.gtkw"})
+    EXPECT_EQ(omu::test::read_file(std::string(OMU_REPO_ROOT) + "/verif/waves/" + f), omu::test::read_file(dir.path(f)))
+        << "verif/waves/" << f << " is stale: run scripts/gtkw.py all";
+}
+
+TEST(OmuSim, TraceACycleWindow) {
+  TempDir dir;
+  write_file(dir.path("u.txt"), prune_then_expand_updates());
+  const std::string fst = dir.path("w.fst");
+  const auto r = sim(dir, "--updates " + q(dir.path("u.txt")) + " -q --check none --trace " + q(fst) +
+                              " --trace-cycles 60:100");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const auto rows = wave_rows(dir, fst, "TOP.omu_top.u_core.gen_pe[[]7[]].u_pe.state_q*");
+  ASSERT_EQ(rows.size(), 40u);
+  EXPECT_EQ(rows.front().first, 60u);
+  EXPECT_EQ(rows.back().first, 99u);
+  // A window that starts before the accelerator is set up (reset, ID check, configuration)
+  // is traced from the first cycle the run controls, and the report says which.
+  const std::string js = dir.path("w.json");
+  const auto early = sim(dir, "--updates " + q(dir.path("u.txt")) + " -q --check none --trace " + q(fst) +
+                                  " --trace-cycles 0:100 --json " + q(js));
+  ASSERT_EQ(early.status, 0) << early.err;
+  const uint64_t first = std::stoull(json_value(omu::test::read_file(js), "trace_first_cycle"));
+  EXPECT_GT(first, 0u);
+  const auto rows2 = wave_rows(dir, fst, "TOP.omu_top.u_core.gen_pe[[]7[]].u_pe.state_q*");
+  ASSERT_FALSE(rows2.empty());
+  EXPECT_EQ(rows2.front().first, first);
+  EXPECT_EQ(rows2.back().first, 99u);
+}
+
+}  // namespace
