@@ -60,15 +60,23 @@ proof() {
 proof fifo_d4 omu_fifo_formal.ys "OMU_FORMAL_FIFO_DEPTH=4" 20 4 20
 proof fifo_d3 omu_fifo_formal.ys "OMU_FORMAL_FIFO_DEPTH=3" 16 4 16
 proof fifo_d1 omu_fifo_formal.ys "OMU_FORMAL_FIFO_DEPTH=1" 10 4 10
+proof stack_d4 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=4" 16 4 16
+proof stack_d3 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=3" 14 4 14
+proof stack_d2 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=2" 12 4 12
+proof stack_d1 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=1" 10 4 10
 
 # ---------------------------------------------------------------------------------------------
-# The planted bugs: mutant NAME PROOF FILE SED_EXPR EXPECTED_ASSERT
+# The planted bugs: [MUTANT_STEPS=N] mutant NAME PROOF FILE SED_EXPR EXPECTED_ASSERT
 #   FILE is relative to the repository; SED_EXPR must change it (checked); the BMC of PROOF
-#   on the mutated copy must fail, with EXPECTED_ASSERT among the failed assertions.
+#   on the mutated copy must fail, with EXPECTED_ASSERT among the failed assertions (BMC
+#   runs on after the first failure, --keep-going, so that an inductive-strengthening
+#   assertion failing first does not hide the port-level one named here). MUTANT_STEPS sets
+#   the BMC depth (default: the proof's).
 # ---------------------------------------------------------------------------------------------
-M_NAME=(); M_PROOF=(); M_FILE=(); M_SED=(); M_EXPECT=()
+M_NAME=(); M_PROOF=(); M_FILE=(); M_SED=(); M_EXPECT=(); M_STEPS=()
 mutant() {
   M_NAME+=("$1"); M_PROOF+=("$2"); M_FILE+=("$3"); M_SED+=("$4"); M_EXPECT+=("$5")
+  M_STEPS+=("${MUTANT_STEPS:-0}")
 }
 # full_o one entry early
 mutant fifo_full_off_by_one fifo_d4 rtl/prim/omu_fifo.sv \
@@ -90,6 +98,27 @@ mutant fifo_clr_keeps_count fifo_d4 rtl/prim/omu_fifo.sv \
 mutant fifo_out_reads_wptr fifo_d4 rtl/prim/omu_fifo.sv \
   's/assign out_data_o  = mem_q\[32'"'"'(rptr_q)\*Width +: Width\];/assign out_data_o  = mem_q[32'"'"'(wptr_q)*Width +: Width];/' \
   TrackedAtHead_A
+
+# a pop of an empty stack is carried out (the count wraps)
+MUTANT_STEPS=8 mutant stack_pop_empty_allowed stack_d4 rtl/pe/omu_prune_stack.sv \
+  's/assign underflow = pop_i \&\& empty_o;/assign underflow = 1'"'"'b0;/' \
+  Count_A
+# a push does not write the old top back to the SRAM
+MUTANT_STEPS=8 mutant stack_no_writeback stack_d4 rtl/pe/omu_prune_stack.sv \
+  's/if (!empty_o \&\& !top_saved_q) begin/if (!empty_o \&\& top_saved_q) begin/' \
+  Top_A
+# a pop reads the SRAM one row too high
+MUTANT_STEPS=8 mutant stack_pop_reads_top_row stack_d4 rtl/pe/omu_prune_stack.sv \
+  's/sram_addr     = AddrW'"'"'(count_q - CountW'"'"'(2));/sram_addr     = AddrW'"'"'(count_q - CountW'"'"'(1));/' \
+  Top_A
+# the top keeps coming from the SRAM read data after the cycle of the read
+MUTANT_STEPS=8 mutant stack_rdata_sticky stack_d4 rtl/pe/omu_prune_stack.sv \
+  's/top_in_sram_d = 1'"'"'b0;  /top_in_sram_d = top_in_sram_q;/' \
+  Top_A
+# clear_i leaves the count alone
+MUTANT_STEPS=8 mutant stack_clear_ignored stack_d4 rtl/pe/omu_prune_stack.sv \
+  's/      count_d     = '"'"'0;//' \
+  Count_A
 
 # ---------------------------------------------------------------------------------------------
 selected() {
@@ -146,13 +175,19 @@ prepare_job() {
   return 0
 }
 
-# build_model DIR YS DEFINES: Yosys writes DIR/model.smt2
+# build_model DIR SCRIPT DEFINES: Yosys writes DIR/model.smt2. A .ys script gets the
+# DEFINES as preprocessor defines (yosys -D), a .tcl script (yosys -c) as environment.
 build_model() {
-  local dir=$1 ys=$2 defs=$3 args=() d
+  local dir=$1 script=$2 defs=$3 args=() envs=() d
   if [ "$defs" != "-" ]; then
-    for d in $defs; do args+=(-D "$d"); done
+    for d in $defs; do args+=(-D "$d"); envs+=("$d"); done
   fi
-  (cd "$dir" && yosys -q -l yosys.log "${args[@]}" "verif/formal/$ys" > /dev/null 2>&1)
+  case $script in
+    *.tcl) (cd "$dir" && env "${envs[@]}" yosys -q -l yosys.log -c "verif/formal/$script" \
+              > /dev/null 2>&1) ;;
+    *) (cd "$dir" && yosys -q -l yosys.log "${args[@]}" "verif/formal/$script" \
+          > /dev/null 2>&1) ;;
+  esac
 }
 
 # smtbmc DIR LOG ARGS...: runs yosys-smtbmc on DIR/model.smt2; prints PASSED, FAILED,
@@ -248,15 +283,19 @@ for i in "${!M_NAME[@]}"; do
     stop_if_missed
     continue
   fi
-  timed smtbmc "$dir" bmc.log -t "${P_BMC[$p]}" --dump-vcd trace.vcd
-  if [ "$RESULT" = FAILED ] && ! grep -q "Assert failed in .*: ${M_EXPECT[$i]}\$" "$dir/bmc.log"; then
+  steps=${M_STEPS[$i]}
+  [ "$steps" -gt 0 ] || steps=${P_BMC[$p]}
+  timed smtbmc "$dir" bmc.log -t "$steps" --keep-going --dump-vcd trace%.vcd
+  if [ "$RESULT" = FAILED ] &&
+     ! grep -q -E "Assert failed in .*: ${M_EXPECT[$i]}( \[failed before\])?\$" "$dir/bmc.log"; then
     RESULT=FAILED-ELSEWHERE
     grep 'Assert failed' "$dir/bmc.log" | sed 's/^/  /'
     echo "  expected ${M_EXPECT[$i]} among the failed assertions"
   fi
-  record "$name" "bmc-${P_BMC[$p]}" "$RESULT" FAILED "$ELAPSED"
+  record "$name" "bmc-$steps" "$RESULT" FAILED "$ELAPSED"
   if [ "$RESULT" = FAILED ]; then
-    grep 'Assert failed' "$dir/bmc.log" | sed 's/^.*Assert failed in [^:]*: /  fails: /' | sort -u
+    echo "  fails: $(grep 'Assert failed' "$dir/bmc.log" |
+      sed 's/^.*Assert failed in [^:]*: //; s/ \[failed before\]$//' | sort -u | tr '\n' ' ')"
   fi
   stop_if_missed
 done
