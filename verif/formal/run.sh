@@ -64,6 +64,7 @@ proof stack_d4 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=4" 16 4 16
 proof stack_d3 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=3" 14 4 14
 proof stack_d2 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=2" 12 4 12
 proof stack_d1 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=1" 10 4 10
+proof axil omu_axil_slave_formal.ys - 12 4 12
 
 # ---------------------------------------------------------------------------------------------
 # The planted bugs: [MUTANT_STEPS=N] mutant NAME PROOF FILE SED_EXPR EXPECTED_ASSERT
@@ -119,6 +120,34 @@ MUTANT_STEPS=8 mutant stack_rdata_sticky stack_d4 rtl/pe/omu_prune_stack.sv \
 MUTANT_STEPS=8 mutant stack_clear_ignored stack_d4 rtl/pe/omu_prune_stack.sv \
   's/      count_d     = '"'"'0;//' \
   Count_A
+# BVALID dropped before BREADY
+mutant axil_bvalid_dropped axil rtl/reg/omu_axil_slave.sv \
+  's/bvalid_d     = bvalid_q \& !s_axil_bready;/bvalid_d     = 1'"'"'b0;/' \
+  BHold_A
+# a second write accepted while the first waits for its ack
+mutant axil_second_write axil rtl/reg/omu_axil_slave.sv \
+  's/!wr_ready_q \& !wr_pending_q \&/!wr_ready_q \&/' \
+  OneWriteOutstanding_A
+# a write accepted while B is still stalled
+mutant axil_write_over_stalled_b axil rtl/reg/omu_axil_slave.sv \
+  's/(!bvalid_q | s_axil_bready);/1'"'"'b1;/' \
+  BHold_A
+# R answers on ARVALID alone, without the handshake
+mutant axil_r_without_handshake axil rtl/reg/omu_axil_slave.sv \
+  's/    if (ar_hs) begin/    if (s_axil_arvalid) begin/' \
+  RAfterRead_A
+# RRESP ignores reg_rerr_i
+mutant axil_rresp_okay axil rtl/reg/omu_axil_slave.sv \
+  's/rresp_d  = reg_rerr_i ? RespSlvErr : RespOkay;/rresp_d  = RespOkay;/' \
+  RData_A
+# RDATA not zeroed on SLVERR
+mutant axil_rdata_on_slverr axil rtl/reg/omu_axil_slave.sv \
+  "s/rdata_d  = reg_rerr_i ? 32'h0 : reg_rdata_i;/rdata_d  = reg_rdata_i;/" \
+  RData_A
+# WSTRB not passed on
+mutant axil_wstrb_forced axil rtl/reg/omu_axil_slave.sv \
+  "s/assign reg_wstrb_o = s_axil_wstrb;/assign reg_wstrb_o = 4'hF;/" \
+  WritePayload_A
 
 # ---------------------------------------------------------------------------------------------
 selected() {
