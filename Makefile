@@ -7,6 +7,7 @@
 #   make test    run all tests (ctest)
 #   make lint    Verilator --lint-only -Wall over all RTL, zero warnings
 #   make synth   Yosys synthesis checks, generic + Xilinx 7-series reports, logic depth (build/synth/)
+#   make formal  formal proofs with yosys-smtbmc + z3, and their planted bugs (build/formal/)
 #   make export-filelist   the RTL file list for another tool (docs/integration.md)
 #   make bench   benchmarks on the paper's environments (long; never part of make test):
 #                writes docs/performance.md and docs/perf/*.png (scripts/bench.sh)
@@ -18,7 +19,7 @@ CTEST_ARGS ?=
 
 # Debian 12 packages. Keep in sync with docs/ (README "Set up").
 DEB_PKGS := build-essential cmake ccache python3 bzip2 \
-            verilator yosys gtkwave \
+            verilator yosys z3 gtkwave \
             liboctomap-dev octomap-tools libpcl-dev libfmt-dev libgtest-dev
 
 # Top modules linted on their own, in file-list order.
@@ -46,7 +47,7 @@ FILELIST_OUT ?= $(BUILD)/omu_$(FILELIST_SRAM).$(if $(filter tcl-vivado,$(FILELIS
 VERILATOR ?= verilator
 LINT_FLAGS := --lint-only -Wall --assert lint/omu.vlt -f rtl/omu.f
 
-.PHONY: all build deps test lint synth export-filelist bench clean
+.PHONY: all build deps test lint synth formal export-filelist bench clean
 
 all: build
 
@@ -79,6 +80,9 @@ lint:
 synth:
 	SYNTH_XILINX_PARAMS="$(SYNTH_XILINX_PARAMS)" SYNTH_XILINX_PART="$(SYNTH_XILINX_PART)" \
 	  scripts/synth.sh $(BUILD)/synth $(SYNTH_TOPS)
+
+formal:
+	verif/formal/run.sh -k -o $(BUILD)/formal
 
 export-filelist:
 	@mkdir -p $(dir $(FILELIST_OUT))

@@ -87,7 +87,8 @@ module omu_fifo_formal #(
   // Tracked word
   // -------------------------------------------------------------------------------------------
   (* anyconst *) logic [SeqW-1:0] f_tag;
-  logic [SeqW-1:0]   f_seq;       // accepted pushes so far (saturating)
+  // f_seq saturates: with f_tag all-ones every later push is tracked anew, equally valid.
+  logic [SeqW-1:0]   f_seq;       // accepted pushes so far
   logic              f_tracking;  // the tagged word is in the FIFO
   logic [CountW-1:0] f_ahead;     // words in front of it
   logic [Width-1:0]  f_data;      // its data
@@ -116,7 +117,7 @@ module omu_fifo_formal #(
     end
   end
 
-  // Small-width arithmetic only: z3 stalls on 32-bit modulo and multiply terms.
+  // Narrow arithmetic (no 32-bit modulo or multiply) keeps the solver's terms small.
   // Pointer distance wptr - rptr (mod Depth), and the slot of the tracked word,
   // rptr + ahead (mod Depth).
   logic [PtrW:0] f_dist, f_slot_sum;
@@ -195,7 +196,7 @@ module omu_fifo_formal #(
     if (rst_ni) begin
       Full_C: cover (full);
       ClrWhileFull_C: cover (full && clr_i);
-      // The tracked word leaves after Depth-1 words in front of it.
+      // A tracked word queued behind Depth-1 others (it filled the FIFO) moves up.
       TrackedBehindFull_C: cover (f_tracking && f_ahead == CountW'(Depth - 1) && pop);
       TrackedLeaves_C: cover (f_tracking && f_ahead == '0 && pop);
       PtrWrap_C: cover (tap_rptr_q == PtrW'(Depth - 1) && pop);

@@ -109,7 +109,7 @@ module omu_prune_stack_formal #(
     end
   end
 
-  // The shadow's top, f_stack[f_count-1] (a mux: no 32-bit multiply in the solver's terms)
+  // The shadow's top, f_stack[f_count-1], as a mux (narrow terms for the solver)
   logic [Width-1:0] f_top;
   always_comb begin
     f_top = '0;

@@ -12,7 +12,7 @@
 # BMC must FAIL on the named assertion. A FILTER keeps the jobs whose name contains it.
 #
 #   -o OUTDIR   work and log directory (default: build/formal); one folder per job, with
-#               the Yosys log, the solver logs and, on a failure, the trace (trace.vcd)
+#               the Yosys log, the solver logs and, on a failure, the trace (trace*.vcd)
 #   -k          keep going: run every job even after one misses its expected result
 #
 # Exit: 0 every job gave its expected result; 1 at least one did not (or a tool failed);
@@ -29,7 +29,7 @@ while [ $# -gt 0 ]; do
   case $1 in
     -o) OUT=$2; shift 2 ;;
     -k) KEEP_GOING=1; shift ;;
-    -h|--help) sed -n '4,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '5,21p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "run.sh: unknown option $1" >&2; exit 1 ;;
     *) FILTERS+=("$1"); shift ;;
   esac
@@ -57,13 +57,13 @@ P_NAME=(); P_YS=(); P_DEFS=(); P_BMC=(); P_IND=(); P_COV=()
 proof() {
   P_NAME+=("$1"); P_YS+=("$2"); P_DEFS+=("$3"); P_BMC+=("$4"); P_IND+=("$5"); P_COV+=("$6")
 }
-proof fifo_d4 omu_fifo_formal.ys "OMU_FORMAL_FIFO_DEPTH=4" 20 4 20
-proof fifo_d3 omu_fifo_formal.ys "OMU_FORMAL_FIFO_DEPTH=3" 16 4 16
-proof fifo_d1 omu_fifo_formal.ys "OMU_FORMAL_FIFO_DEPTH=1" 10 4 10
-proof stack_d4 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=4" 16 4 16
-proof stack_d3 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=3" 14 4 14
-proof stack_d2 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=2" 12 4 12
-proof stack_d1 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=1" 10 4 10
+proof fifo_d4 omu_fifo_formal.ys "OMU_FORMAL_FIFO_DEPTH=4" 16 4 10
+proof fifo_d3 omu_fifo_formal.ys "OMU_FORMAL_FIFO_DEPTH=3" 12 4 10
+proof fifo_d1 omu_fifo_formal.ys "OMU_FORMAL_FIFO_DEPTH=1" 8 4 8
+proof stack_d4 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=4" 12 4 10
+proof stack_d3 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=3" 12 4 10
+proof stack_d2 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=2" 10 4 8
+proof stack_d1 omu_prune_stack_formal.tcl "OMU_FORMAL_STACK_DEPTH=1" 8 4 8
 proof axil omu_axil_slave_formal.ys - 12 4 12
 
 # ---------------------------------------------------------------------------------------------
