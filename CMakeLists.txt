@@ -99,3 +99,6 @@ endfunction()
 set(OMU_DATA_DIR ${CMAKE_SOURCE_DIR}/../shared/data CACHE PATH "Directory with the shared real datasets")
 
 add_subdirectory(verif)
+
+# Checks of files no testbench compiles (SRAM example, SDC, docs paths): label `checks`.
+include(cmake/checks.cmake)

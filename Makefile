@@ -50,6 +50,9 @@ LINT_FLAGS := --lint-only -Wall --assert lint/omu.vlt -f rtl/omu.f
 
 all: build
 
+# OpenSTA, for the SDC check (constraints/check/run_sta.sh, ctest checks.sta_asic_sdc).
+DEB_PKGS += opensta
+
 deps:
 	@if [ "$$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi; \
 	missing=$$(dpkg-query -W -f='$${Package} $${Status}\n' $(DEB_PKGS) 2>/dev/null | grep -c 'install ok installed'); \

@@ -9,7 +9,7 @@ puts "=== check_setup"
 check_setup -verbose
 puts "=== paths from rst_ni (expected: none, false path)"
 report_checks -from [get_ports rst_ni] -digits 3
-puts "=== worst recovery/removal path (the soft-reset net dp_rst_n)"
+puts "=== worst recovery/removal path (asynchronous resets driven by logic, if any)"
 report_checks -path_group **async_default** -path_delay max -digits 3
 report_checks -path_group **async_default** -path_delay min -digits 3
 puts "=== worst setup path (unit delays: NOT a timing estimate, see run_sta.sh)"
