@@ -21,15 +21,16 @@ set(_omu_checks_dir ${CMAKE_BINARY_DIR}/checks)
 
 add_test(NAME checks.sram_asic_example
   COMMAND ${CMAKE_SOURCE_DIR}/rtl/sram/examples/check/run.sh ${_omu_checks_dir}/sram)
+# COST: the two long checks start first under ctest -j, instead of trailing the test run.
 set_tests_properties(checks.sram_asic_example PROPERTIES
-  LABELS checks TIMEOUT 1200
+  LABELS checks TIMEOUT 1200 COST 1000
   ENVIRONMENT "VERILATOR=${OMU_VERILATOR_PROGRAM}")
 
 add_test(NAME checks.sta_asic_sdc
   COMMAND ${CMAKE_SOURCE_DIR}/constraints/check/run_sta.sh
           ${CMAKE_BINARY_DIR}/synth/omu_top_generic.json ${_omu_checks_dir}/sta)
 set_tests_properties(checks.sta_asic_sdc PROPERTIES
-  LABELS checks TIMEOUT 2400
+  LABELS checks TIMEOUT 2400 COST 2000
   ENVIRONMENT "OMU_STA_SYNTH_DIR=${_omu_checks_dir}/sta/synth")
 
 add_test(NAME checks.docs_paths
