@@ -7,7 +7,7 @@ target_include_directories(omu_sim PUBLIC include ${VERILATOR_ROOT}/include ${VE
 target_link_libraries(omu_sim PUBLIC GTest::gtest)
 
 # omu_model: bit-exact C++ models of the RTL (no Verilator, no OctoMap).
-add_library(omu_model STATIC src/model/pe_model.cpp src/model/ray_model.cpp)
+add_library(omu_model STATIC src/model/pe_model.cpp src/model/ray_model.cpp src/model/ray_exact.cpp)
 target_include_directories(omu_model PUBLIC include)
 target_sources(omu_model PRIVATE src/model/core_model.cpp)
 

@@ -13,6 +13,18 @@ gtest_discover_tests(test_ray_vs_octomap
   PROPERTIES TIMEOUT 300 ENVIRONMENT "OMU_DATA=${OMU_DATA_DIR}"
   DISCOVERY_TIMEOUT 60)
 
+# test_ray_exact: omu::exact (OctoMap's ray casting in integer arithmetic) against OctoMap,
+# demanding equality: binary64 ops and the integer step vs the host FPU, keys, max range,
+# rays by category at 0.05/0.1/0.15/0.2/0.3 m, a resolution sweep, every ray of the real data.
+add_executable(test_ray_exact test_ray_exact.cpp)
+target_link_libraries(test_ray_exact PRIVATE omu_model omu_ref omu_sim GTest::gtest GTest::gtest_main)
+target_include_directories(test_ray_exact PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_ray_exact PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
+gtest_discover_tests(test_ray_exact
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+  PROPERTIES TIMEOUT 300 ENVIRONMENT "OMU_DATA=${OMU_DATA_DIR}"
+  DISCOVERY_TIMEOUT 60)
+
 # test_ray_caster: omu_ray_caster against its bit-exact model under the handshake matrix,
 # directed cases, reset, throughput; default parameters (FracW 20, TieRule 1).
 omu_add_tb(test_ray_caster TOP omu_ray_caster
