@@ -18,6 +18,7 @@
 //   OMU_RAY_EXAMPLES=<n>       differences printed per row (default 3)
 //   OMU_DATA=<dir>             the shared data sets; their tests skip (with the reason) when a
 //                              file is missing, and fail instead under CI=true
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
@@ -30,6 +31,7 @@
 #include <filesystem>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -359,6 +361,50 @@ void expect_equal(const Row& s) {
 
 Key to_key(const octomap::OcTreeKey& k) { return Key{k[0], k[1], k[2]}; }
 
+// OctoMap's computeRayKeys and coordToKeyChecked as compiled into Debian's liboctomap.so (with
+// its assertions on), looked up with dlsym: octomap::OcTree::computeRayKeys called from this
+// file would be the header template instantiated here. Non-virtual member functions, called
+// with `this` as the first argument (Itanium C++ ABI).
+using TreeBase = octomap::OcTreeBaseImpl<octomap::OcTreeNode, octomap::AbstractOccupancyOcTree>;
+struct LibOctomap {
+  using RayFn = bool (*)(const TreeBase*, const octomap::point3d&, const octomap::point3d&, octomap::KeyRay&);
+  using KeyFn = bool (*)(const TreeBase*, double, double, double, octomap::OcTreeKey&);
+  RayFn ray = nullptr;
+  KeyFn key = nullptr;
+  std::string file;
+  LibOctomap() {
+    void* h = dlopen("liboctomap.so.1.9", RTLD_NOW | RTLD_NOLOAD);
+    if (!h) return;
+    ray = reinterpret_cast<RayFn>(dlsym(h,
+        "_ZNK7octomap14OcTreeBaseImplINS_10OcTreeNodeENS_23AbstractOccupancyOcTreeEE14computeRayKeysERKN8octomath7Vector3ES7_RNS_6KeyRayE"));
+    key = reinterpret_cast<KeyFn>(dlsym(h,
+        "_ZNK7octomap14OcTreeBaseImplINS_10OcTreeNodeENS_23AbstractOccupancyOcTreeEE17coordToKeyCheckedEdddRNS_9OcTreeKeyE"));
+    Dl_info info;
+    if (ray && dladdr(reinterpret_cast<void*>(ray), &info) && info.dli_fname) file = info.dli_fname;
+  }
+};
+const LibOctomap& lib_octomap() {
+  static const LibOctomap lib;
+  return lib;
+}
+
+TEST(RayExact, ComparesAgainstLibOctomapBinary) {
+  const LibOctomap& lib = lib_octomap();
+  ASSERT_NE(lib.ray, nullptr) << "computeRayKeys not found in liboctomap.so.1.9";
+  ASSERT_NE(lib.key, nullptr) << "coordToKeyChecked not found in liboctomap.so.1.9";
+  std::printf("[exact] OctoMap under test: computeRayKeys and coordToKeyChecked from %s\n", lib.file.c_str());
+  EXPECT_NE(lib.file.find("liboctomap.so"), std::string::npos);
+  // The library's instance and this file's header instance agree on a ray.
+  octomap::OcTree tree(0.1);
+  octomap::KeyRay a, b;
+  const octomap::point3d o(0.01f, -0.02f, 0.03f), e(7.3f, 2.9f, -4.4f);
+  ASSERT_TRUE(lib.ray(&tree, o, e, a));
+  ASSERT_TRUE(tree.computeRayKeys(o, e, b));
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin()));
+  EXPECT_GT(a.size(), 100u);
+}
+
 uint64_t sym_diff(std::vector<Key> a, std::vector<Key> b) {
   auto pack = [](const Key& k) { return (uint64_t(k.x) << 32) | (uint64_t(k.y) << 16) | k.z; };
   std::vector<uint64_t> x, y, dx, dy;
@@ -373,8 +419,10 @@ uint64_t sym_diff(std::vector<Key> a, std::vector<Key> b) {
 
 class Checker {
  public:
-  explicit Checker(double res, unsigned force_slow = 0) : res_(res), tree_(res), r_(ex::make_res(res)) {
+  explicit Checker(double res, unsigned force_slow = 0)
+      : res_(res), tree_(res), r_(ex::make_res(res)), lib_(lib_octomap()) {
     opt_.force_slow = force_slow;
+    if (!lib_.ray || !lib_.key) throw std::runtime_error("liboctomap.so's computeRayKeys / coordToKeyChecked not found");
   }
 
   // OctoMap's insertRay(o, p, mr) as a key stream (computeUpdate's for mr > 0): reject on
@@ -396,7 +444,7 @@ class Checker {
     octomap::OcTreeKey ko, ke;
     octomap::point3d oend = pp;
     if (!std::isfinite(o[0]) || !std::isfinite(o[1]) || !std::isfinite(o[2]) || !std::isfinite(p[0]) ||
-        !std::isfinite(p[1]) || !std::isfinite(p[2]) || !tree_.coordToKeyChecked(po, ko)) {
+        !std::isfinite(p[1]) || !std::isfinite(p[2]) || !lib_.key(&tree_, po.x(), po.y(), po.z(), ko)) {
       orej = true;
     } else {
       otrunc = (mr > 0) && ((pp - po).norm() > mr);
@@ -404,7 +452,7 @@ class Checker {
         const octomap::point3d direction = (pp - po).normalized();
         oend = po + direction * static_cast<float>(mr);
       }
-      if (!tree_.coordToKeyChecked(oend, ke)) orej = true;
+      if (!lib_.key(&tree_, oend.x(), oend.y(), oend.z(), ke)) orej = true;
     }
     const bool mrej = mc.status == ex::Status::kOutOfRange;
     if (orej != mrej) return mismatch(row, "reject", o, p, mr);
@@ -426,7 +474,7 @@ class Checker {
       const uint64_t l1 = uint64_t(std::abs(int(ke[0]) - int(ko[0]))) + uint64_t(std::abs(int(ke[1]) - int(ko[1]))) +
                           uint64_t(std::abs(int(ke[2]) - int(ko[2])));
       if (l1 < keyray_.sizeMax()) {
-        tree_.computeRayKeys(po, oend, keyray_);
+        tree_.computeRayKeys(po, oend, keyray_);  // the header instance (NDEBUG): no abort
         bool same_prefix = keyray_.size() > ex::kKeyRayLimit;
         for (size_t i = 0; same_prefix && i < mkeys_.size(); ++i) same_prefix = to_key(*(keyray_.begin() + i)) == mkeys_[i];
         if (!same_prefix || mkeys_.size() != ex::kKeyRayLimit) return mismatch(row, "KeyRay limit", o, p, mr);
@@ -438,7 +486,7 @@ class Checker {
     }
     ++row.compared;
     row.truncated += otrunc;
-    tree_.computeRayKeys(po, oend, keyray_);
+    lib_.ray(&tree_, po, oend, keyray_);  // Debian's binary: aborts on a ray over the limit
     okeys_.clear();
     for (const octomap::OcTreeKey& k : keyray_) okeys_.push_back(to_key(k));
     row.keys += okeys_.size();
@@ -475,6 +523,7 @@ class Checker {
   octomap::OcTree tree_;
   ex::Res r_;
   ex::WalkOptions opt_;
+  const LibOctomap& lib_;
   octomap::KeyRay keyray_;
   std::vector<Key> mkeys_, okeys_;
 };
