@@ -101,7 +101,7 @@ TEST(RayExact, Float64OpsEqualHostFpu) {
   const uint64_t seed = omu::test_seed(0xe0a1);
   const uint64_t n = env_u64("OMU_RAY_EXACT_OPS", 1000000);
   Rng r(seed);
-  uint64_t bad[8] = {0};
+  uint64_t bad[9] = {0};
   for (uint64_t i = 0; i < n; ++i) {
     const uint64_t a = rand_f64(r);
     const uint64_t b = (r() & 1) ? near_f64(r, a) : rand_f64(r);
@@ -116,15 +116,19 @@ TEST(RayExact, Float64OpsEqualHostFpu) {
     bad[6] += !same(dp::from_f32(f), dp::bits(static_cast<double>(f32_from_bits(f))));
     const int32_t k = static_cast<int32_t>(r());
     bad[7] += dp::from_i32(k) != dp::bits(static_cast<double>(k));
+    // (float)sqrt((double)x) == the float32 sqrt (omu::sf, the RTL's unit) for x >= 0
+    const uint32_t x32 = static_cast<uint32_t>(r()) & 0x7fffffffu;
+    bad[8] += !same32(omu::sf::sqrt(x32), dp::to_f32(dp::sqrt(dp::from_f32(x32))));
+    bad[8] += !same32(omu::sf::sqrt(x32), f32_bits(static_cast<float>(std::sqrt(double(f32_from_bits(x32))))));
     if (i < 20 && !same(dp::add(a, b), dp::bits(x + y)))
       std::printf("add %016" PRIx64 " + %016" PRIx64 ": %016" PRIx64 " host %016" PRIx64 "\n", a, b, dp::add(a, b),
                   dp::bits(x + y));
   }
-  const char* names[] = {"add", "sub", "mul", "div", "sqrt", "to_f32", "from_f32", "from_i32"};
+  const char* names[] = {"add", "sub", "mul", "div", "sqrt", "to_f32", "from_f32", "from_i32", "f32 sqrt"};
   std::printf("[exact] binary64 ops vs host FPU, seed %" PRIu64 ", %" PRIu64 " operand pairs each:", seed, n);
-  for (int i = 0; i < 8; ++i) std::printf(" %s %" PRIu64, names[i], bad[i]);
+  for (int i = 0; i < 9; ++i) std::printf(" %s %" PRIu64, names[i], bad[i]);
   std::printf(" mismatches\n");
-  for (int i = 0; i < 8; ++i) EXPECT_EQ(bad[i], 0u) << names[i];
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(bad[i], 0u) << names[i];
 }
 
 // The walker's integer step against t + delta on the host, one step and chains of steps.
@@ -246,7 +250,7 @@ TEST(RayExact, MaxRangeEqualsInsertRay) {
   const uint64_t seed = omu::test_seed(0xe0a4);
   Rng r(seed);
   const uint64_t n = env_u64("OMU_RAY_EXACT_OPS", 1000000);
-  uint64_t bad = 0, beyond = 0, on_norm = 0;
+  uint64_t bad = 0, beyond = 0, on_norm = 0, literal_bad = 0;
   for (uint64_t i = 0; i < n; ++i) {
     float o[3], p[3], d[3];
     for (float& x : o) x = omu::raytest::uni(r, -100, 100);
@@ -279,7 +283,10 @@ TEST(RayExact, MaxRangeEqualsInsertRay) {
       ob3[k] = f32_bits(o[k]);
       pb3[k] = f32_bits(p[k]);
     }
-    const bool mb = ex::max_range(ob3, pb3, dp::bits(mr), me);
+    const bool mb = ex::max_range(ob3, pb3, ex::make_max_range(dp::bits(mr)), me);
+    // the literal form: fl64(sqrt((double)norm_sq)) > m, norm_sq in float
+    const uint32_t n2 = f32_bits((p[0] - o[0]) * (p[0] - o[0]) + (p[1] - o[1]) * (p[1] - o[1]) + (p[2] - o[2]) * (p[2] - o[2]));
+    literal_bad += (mr > 0 && dp::lt(dp::bits(mr), dp::sqrt(dp::from_f32(n2)))) != ob;
     beyond += ob;
     bool diff = mb != ob;
     for (int k = 0; k < 3; ++k) diff = diff || !same32(me[k], f32_bits(oe(k)));
@@ -289,9 +296,11 @@ TEST(RayExact, MaxRangeEqualsInsertRay) {
     }
   }
   std::printf("[exact] max range vs insertRay, seed %" PRIu64 ": %" PRIu64 " points (%" PRIu64 " beyond, %" PRIu64
-              " with the limit on the ray's double norm or 1 ulp off): %" PRIu64 " differ\n",
-              seed, n, beyond, on_norm, bad);
+              " with the limit on the ray's double norm or 1 ulp off): %" PRIu64 " differ (literal double sqrt "
+              "form: %" PRIu64 ")\n",
+              seed, n, beyond, on_norm, bad, literal_bad);
   EXPECT_EQ(bad, 0u);
+  EXPECT_EQ(literal_bad, 0u);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -435,7 +444,11 @@ class Checker {
       pb[i] = f32_bits(p[i]);
     }
     ex::WalkStats ws;
-    const ex::Cast mc = ex::cast(r_, ob, pb, dp::bits(mr), &mkeys_, &ws, opt_);
+    if (dp::bits(mr) != mr_bits_) {  // the configuration registers of this max range
+      mr_bits_ = dp::bits(mr);
+      mr_ = ex::make_max_range(mr_bits_);
+    }
+    const ex::Cast mc = ex::cast(r_, ob, pb, mr_, &mkeys_, &ws, opt_);
     row.ws.add(ws);
     if (keep_cycles) row.walk_cycles.push_back(static_cast<uint32_t>(ws.cycles));
     // OctoMap
@@ -523,6 +536,8 @@ class Checker {
   octomap::OcTree tree_;
   ex::Res r_;
   ex::WalkOptions opt_;
+  uint64_t mr_bits_ = dp::kQNaN;
+  ex::MaxRange mr_ = ex::make_max_range(dp::kQNaN);
   const LibOctomap& lib_;
   octomap::KeyRay keyray_;
   std::vector<Key> mkeys_, okeys_;

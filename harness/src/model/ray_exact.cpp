@@ -331,7 +331,9 @@ bool setup(const Res& r, const uint32_t o[3], const uint32_t e[3], Setup* s) {
   // point3d direction = (end - origin); float length = (float)direction.norm(); direction /= length;
   for (int i = 0; i < 3; ++i) s->d[i] = sf::sub(e[i], o[i]);
   s->n2 = sf::add(sf::add(sf::mul(s->d[0], s->d[0]), sf::mul(s->d[1], s->d[1])), sf::mul(s->d[2], s->d[2]));
-  s->len = dp::to_f32(dp::sqrt(dp::from_f32(s->n2)));
+  // (float)sqrt((double)n2): double rounding is innocuous for sqrt when 53 >= 2 * 24 + 2
+  // (Figueroa), so this is the correctly rounded float32 sqrt.
+  s->len = sf::sqrt(s->n2);
   for (int i = 0; i < 3; ++i) s->dir[i] = sf::div(s->d[i], s->len);
   for (int i = 0; i < 3; ++i) {
     Axis& a = s->ax[i];
@@ -462,25 +464,48 @@ Status ray_keys(const Res& r, const uint32_t o[3], const uint32_t e[3], std::vec
 // ---------------------------------------------------------------------------------------------
 // Max range and the point
 // ---------------------------------------------------------------------------------------------
-bool max_range(const uint32_t o[3], const uint32_t p[3], uint64_t m, uint32_t end[3]) {
+MaxRange make_max_range(uint64_t m) {
+  MaxRange r;
+  r.limit = dp::lt(0, m);  // maxrange > 0
+  if (!r.limit) return r;
+  r.mf = dp::to_f32(m);
+  if (dp::is_inf(m)) {
+    r.n2_max = 0x7f800000u;  // norm > +Inf never holds
+    return r;
+  }
+  // m = M * 2^q; mid = (2M + 1) * 2^(q-1) (also for m = DBL_MAX: the overflow boundary);
+  // mid^2 = (2M + 1)^2 * 2^(2q - 2), exact in 128 bits; rounded down to a float.
+  const uint64_t M = significand(m);
+  const int q = static_cast<int>(eff_exp(m)) - 1075;
+  const u128 w = u128(2 * M + 1) * (2 * M + 1);
+  const int e = 2 * q - 2;
+  const int p = e + dp::msb128(w);       // exponent of the leading bit
+  const int lsb = std::max(p - 23, -149);
+  const int sh = lsb - e;               // > 0: w has >= 107 bits
+  const uint64_t i = sh >= 128 ? 0 : static_cast<uint64_t>(w >> sh);  // truncated: round down
+  const uint64_t res = (uint64_t(lsb + 149) << 23) + i;
+  r.n2_max = res >= 0x7f800000u ? 0x7f7fffffu : static_cast<uint32_t>(res);  // mid^2 > FLT_MAX
+  return r;
+}
+
+bool max_range(const uint32_t o[3], const uint32_t p[3], const MaxRange& m, uint32_t end[3]) {
   for (int i = 0; i < 3; ++i) end[i] = p[i];
-  if (!dp::lt(0, m)) return false;  // maxrange > 0
+  if (!m.limit) return false;
   uint32_t d[3];
   for (int i = 0; i < 3; ++i) d[i] = sf::sub(p[i], o[i]);  // (p - origin)
   const uint32_t n2 = sf::add(sf::add(sf::mul(d[0], d[0]), sf::mul(d[1], d[1])), sf::mul(d[2], d[2]));
-  const uint64_t norm = dp::sqrt(dp::from_f32(n2));  // Vector3::norm(): sqrt of the float norm_sq
-  if (!dp::lt(m, norm)) return false;                 // insertRay: beyond iff norm() > maxrange
-  // direction = (p - origin).normalized(): if (len > 0) *this /= (float)len
-  if (dp::lt(0, norm)) {
-    const uint32_t lenf = dp::to_f32(norm);
+  // norm() > maxrange <=> n2 > n2_max (n2 >= +0 or NaN: unsigned compare of the bits)
+  if (sf::is_nan(n2) || n2 <= m.n2_max) return false;
+  // direction = (p - origin).normalized(): if (len > 0) *this /= (float)len (len > 0 <=> n2 > 0)
+  if (n2 != 0) {
+    const uint32_t lenf = sf::sqrt(n2);
     for (int i = 0; i < 3; ++i) d[i] = sf::div(d[i], lenf);
   }
-  const uint32_t mf = dp::to_f32(m);  // (float)maxrange
-  for (int i = 0; i < 3; ++i) end[i] = sf::add(o[i], sf::mul(d[i], mf));  // origin + direction * mf
+  for (int i = 0; i < 3; ++i) end[i] = sf::add(o[i], sf::mul(d[i], m.mf));  // origin + direction * mf
   return true;
 }
 
-Cast cast(const Res& r, const uint32_t o[3], const uint32_t p[3], uint64_t m, std::vector<Key>* free_keys,
+Cast cast(const Res& r, const uint32_t o[3], const uint32_t p[3], const MaxRange& m, std::vector<Key>* free_keys,
           WalkStats* st, const WalkOptions& opt) {
   Cast c;
   free_keys->clear();

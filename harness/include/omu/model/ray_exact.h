@@ -137,7 +137,7 @@ struct Setup {
   uint16_t ko[3] = {0, 0, 0}, ke[3] = {0, 0, 0};
   uint32_t d[3] = {0, 0, 0};    // float: end - origin
   uint32_t n2 = 0;              // float: norm_sq, ((dx*dx + dy*dy) + dz*dz)
-  uint32_t len = 0;             // float: (float)sqrt((double)n2)
+  uint32_t len = 0;             // float: (float)sqrt((double)n2) = the float sqrt of n2
   uint32_t dir[3] = {0, 0, 0};  // float: d / len
   Axis ax[3];
 };
@@ -176,12 +176,24 @@ Status ray_keys(const Res& r, const uint32_t o[3], const uint32_t e[3], std::vec
 
 // ---------------------------------------------------------------------------------------------
 // Max range, as OccupancyOcTreeBase::insertRay: a limit when max_range > 0 (double); beyond
-// when (p - o).norm() > max_range (norm in double, from the float norm_sq); then the ray ends at
-// new_end = o + (p - o).normalized() * (float)max_range, float32. Returns beyond; *end = p, or
-// new_end when beyond. (computeUpdate tests !(norm <= max_range): the same for every finite
-// point; for a NaN point it truncates and insertRay does not, and both then cast nothing.)
+// when (p - o).norm() > max_range, norm = sqrt((double)n2) with n2 the float norm_sq; then the
+// ray ends at new_end = o + (p - o).normalized() * (float)max_range, float32. (computeUpdate
+// tests !(norm <= max_range): the same for every finite point; for a NaN point it truncates
+// and insertRay does not, and both then cast nothing.)
+//
+// The hardware form (configuration registers, computed once per max range): with
+// mid = (m + succ(m)) / 2 the double rounding boundary above m, fl64(sqrt(n2)) > m <=>
+// sqrt(n2) > mid (sqrt of a float is never a 54-bit midpoint) <=> n2 > mid^2 <=>
+// n2 > n2_max = mid^2 rounded down to a float: one float compare per point, no double sqrt.
 // ---------------------------------------------------------------------------------------------
-bool max_range(const uint32_t o[3], const uint32_t p[3], uint64_t max_range, uint32_t end[3]);
+struct MaxRange {
+  bool limit = false;    // max_range > 0
+  uint32_t n2_max = 0;   // float: beyond iff norm_sq > n2_max (NaN: not beyond)
+  uint32_t mf = 0;       // float: (float)max_range
+};
+MaxRange make_max_range(uint64_t max_range);
+// Returns beyond; *end = p, or new_end when beyond.
+bool max_range(const uint32_t o[3], const uint32_t p[3], const MaxRange& m, uint32_t end[3]);
 
 // One point, ray semantics (OctoMap's insertRay(origin, p, max_range) as a key stream): the
 // misses of computeRayKeys(origin, end) and the hit of the end key unless truncated.
@@ -194,7 +206,7 @@ struct Cast {
   Key origin_key, end_key;
   bool hit = false;
 };
-Cast cast(const Res& r, const uint32_t o[3], const uint32_t p[3], uint64_t max_range,
+Cast cast(const Res& r, const uint32_t o[3], const uint32_t p[3], const MaxRange& m,
           std::vector<Key>* free_keys, WalkStats* st = nullptr, const WalkOptions& opt = WalkOptions{});
 
 }  // namespace exact
