@@ -41,3 +41,25 @@ omu_add_tb(test_ray_caster_f16 TOP omu_ray_caster
 target_include_directories(test_ray_caster_f16 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_ray_caster_f16 PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data"
   OMU_RAY_FRACW=16 OMU_RAY_TIE=0)
+
+# test_ray_dda_exact: omu_ray_dda_exact (the bit-exact walker of OctoMap's computeRayKeys)
+# against omu::exact. The module is not in rtl/omu.f yet (its set-up is still to be written),
+# so it is verilated here from its own sources with the flags of omu_verilate.
+add_executable(test_ray_dda_exact test_ray_dda_exact.cpp)
+target_link_libraries(test_ray_dda_exact PRIVATE omu_sim omu_model omu_ref GTest::gtest GTest::gtest_main)
+target_include_directories(test_ray_dda_exact PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_ray_dda_exact PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
+verilate(test_ray_dda_exact
+  TOP_MODULE omu_ray_dda_exact
+  PREFIX Vomu_ray_dda_exact
+  SOURCES ${CMAKE_SOURCE_DIR}/lint/omu.vlt ${CMAKE_CURRENT_SOURCE_DIR}/test_ray_dda_exact.vlt
+          ${CMAKE_SOURCE_DIR}/rtl/omu_pkg.sv ${CMAKE_SOURCE_DIR}/rtl/ray/omu_ray_dda_exact.sv
+  INCLUDE_DIRS ${OMU_RTL_INCDIRS}
+  TRACE_FST
+  THREADS ${VL_THREADS}
+  DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_ray_dda_exact_vl
+  VERILATOR_ARGS --assert -Wall --x-assign unique --x-initial unique --trace-structs)
+gtest_discover_tests(test_ray_dda_exact
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+  PROPERTIES TIMEOUT 300 ENVIRONMENT "OMU_DATA=${OMU_DATA_DIR}"
+  DISCOVERY_TIMEOUT 60)
