@@ -63,3 +63,11 @@ gtest_discover_tests(test_ray_dda_exact
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   PROPERTIES TIMEOUT 300 ENVIRONMENT "OMU_DATA=${OMU_DATA_DIR}"
   DISCOVERY_TIMEOUT 60)
+
+# omu_ray_dda_exact is not in rtl/omu.f yet, so `make lint` and `make synth` do not read it:
+# the Verilator build above lints it (-Wall), and Yosys reads and elaborates it here (proc,
+# opt, check -assert, no latches). docs/ray_exact.md gives its depth-flow measurement.
+find_program(OMU_YOSYS_PROGRAM yosys)
+add_test(NAME checks.yosys_omu_ray_dda_exact
+  COMMAND ${OMU_YOSYS_PROGRAM} -q -p "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl ${CMAKE_SOURCE_DIR}/rtl/omu_pkg.sv ${CMAKE_SOURCE_DIR}/rtl/ray/omu_ray_dda_exact.sv; hierarchy -check -top omu_ray_dda_exact; proc; opt; check -assert; select -assert-none t:$dlatch t:$adlatch t:$dlatchsr")
+set_tests_properties(checks.yosys_omu_ray_dda_exact PROPERTIES LABELS checks TIMEOUT 120)
