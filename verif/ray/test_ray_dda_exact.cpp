@@ -14,6 +14,7 @@
 #include <cinttypes>
 #include <cstdio>
 #include <deque>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -113,6 +114,9 @@ void drive_ray(Dut& d, const Prepared& r) {
 struct Pattern {
   unsigned src_idle_pct, sink_stall_pct;
 };
+void PrintTo(const Pattern& p, std::ostream* os) {
+  *os << "idle " << p.src_idle_pct << " %, stall " << p.sink_stall_pct << " %";
+}
 
 struct RunResult {
   uint64_t rays = 0, voxels = 0, mismatches = 0, over_limit = 0, slow = 0, cycles = 0;
