@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: Apache-2.0
 #
 # RTL testbenches, one folder per RTL block (mirroring rtl/), and the host-software tests
-# apart in host/.
+# apart in host/. common/ is what the testbenches share (omu_tb).
+add_subdirectory(common)
 add_subdirectory(sram)
 add_subdirectory(prim)
 add_subdirectory(fp)

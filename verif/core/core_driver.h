@@ -1,15 +1,15 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// CoreDriver: drives a verilated omu_core (scheduler + queues + 8 PEs) with optional source
-// idles and response back-pressure, and mirrors every command into a CoreModel.
+// CoreDriver: drives a verilated omu_core (scheduler + queues + 8 PEs) under a handshake
+// pattern (source idles, response back-pressure; tb.h), and mirrors every command into a
+// CoreModel.
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <deque>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -35,8 +35,8 @@ class CoreDriver {
  public:
   static constexpr unsigned kCntW = 48;
 
-  CoreDriver(Dut<V>& dut, unsigned rows, Pattern pat = {"none", 0, 0}, uint64_t seed = 1)
-      : dut_(dut), model_(rows), pat_(pat), rng_(seed) {
+  CoreDriver(Dut<V>& dut, unsigned rows, const Pattern& pat = patterns::none(), uint64_t seed = 1)
+      : dut_(dut), model_(rows), src_(pat.src), sink_(pat.sink), dice_(seed) {
     set_params(default_params());
     dut_->cmd_valid_i = 0;
     dut_->rsp_ready_i = 0;
@@ -52,7 +52,7 @@ class CoreDriver {
   CoreModel& model() { return model_; }
 
   void send(uint8_t op, bool hit, const Key& k, unsigned pe = 0) {
-    while (pct(pat_.src_idle_pct)) cycle();
+    while (src_.hold(dice_)) cycle();
     dut_->cmd_valid_i = 1;
     dut_->cmd_i = pack_req(op, hit, k);
     dut_->cmd_pe_i = pe;
@@ -66,7 +66,7 @@ class CoreDriver {
       if (fire) break;
     }
     dut_->cmd_valid_i = 0;
-    dut_->cmd_i = rng_() & ((uint64_t(1) << 51) - 1);
+    dut_->cmd_i = dice_.bits() & ((uint64_t(1) << 51) - 1);
   }
 
   UpdateResult update(const Key& k, bool hit) {
@@ -169,8 +169,7 @@ class CoreDriver {
     while ((1u << w) < OMU_CORE_ROWS + 1) ++w;
     return w;
   }
-  bool pct(int p) { return p > 0 && int(rng_() % 100) < p; }
-  void drive_sink() { dut_->rsp_ready_i = pct(pat_.sink_stall_pct) ? 0 : 1; }
+  void drive_sink() { dut_->rsp_ready_i = sink_.hold(dice_) ? 0 : 1; }
   void collect() {
     if (dut_->rsp_valid_o && dut_->rsp_ready_i) rsps_.push_back(decode_rsp(dut_->rsp_o));
   }
@@ -195,8 +194,8 @@ class CoreDriver {
   Dut<V>& dut_;
   CoreModel model_;
   PeParams params_;
-  Pattern pat_;
-  std::mt19937_64 rng_;
+  Throttle src_, sink_;
+  Dice dice_;  // the pattern's decisions and the junk on idle inputs
   std::deque<PeRsp> rsps_;
   std::string replay_;
   uint64_t blocked_[9] = {};

@@ -53,13 +53,10 @@ void expect_octomap_equal(Core& core, const omu::ref::Reference& ref) {
 class CoreRandom : public ::testing::TestWithParam<Pattern> {};
 
 TEST_P(CoreRandom, AllOctantsMatchModelAndOctomap) {
-  const uint64_t seed = omu::test_seed(0xc0de + GetParam().src_idle_pct * 11 + GetParam().sink_stall_pct);
-  const std::string replay = "OMU_SEED=" + std::to_string(seed) + " verif/core/test_core --gtest_filter='*" +
-                             omu::current_test_name() + "*'";
-  std::printf("[seed] %s\n", replay.c_str());
+  const uint64_t seed = omu::tb::seed(0xc0de + GetParam().src.pct() * 11 + GetParam().sink.pct());
   omu::Dut<Vomu_core> dut;
   Core core(dut, kRows, GetParam(), seed);
-  core.set_replay(replay);
+  core.set_replay(omu::tb::replay(seed));
   auto ref = omu::ref::Reference::quantized(0.2, core.params());
   std::mt19937_64 rng(seed);
   for (int i = 0; i < 6000; ++i) {
@@ -74,9 +71,9 @@ TEST_P(CoreRandom, AllOctantsMatchModelAndOctomap) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Handshake, CoreRandom,
-                         ::testing::Values(Pattern{"NoStall", 0, 0}, Pattern{"SourceIdle", 50, 0},
-                                           Pattern{"SinkStall", 0, 70}, Pattern{"BothRandom", 30, 50}),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         ::testing::Values(omu::tb::patterns::none(), omu::tb::patterns::source_idle(50),
+                                           omu::tb::patterns::sink_stall(70), omu::tb::patterns::both_random(30, 50)),
+                         [](const auto& info) { return info.param.name; });
 
 TEST(Core, OnePeBurstStallsAndCounts) {
   omu::Dut<Vomu_core> dut;

@@ -17,6 +17,7 @@
 #include "omu/sim/dut.h"
 #include "omu/model/ray_model.h"
 #include "ray_gen.h"
+#include "tb.h"
 
 #define OMU_UNIT_FADD 1
 #define OMU_UNIT_FMUL 2
@@ -82,9 +83,7 @@ std::string hex(uint32_t v) {
 }
 
 TEST(OMU_RAY_UNIT_SUITE, MatchesModelAndHost) {
-  const uint64_t seed = omu::test_seed(0x0517);
-  std::printf("[ray] unit %d, seed %llu (replay: OMU_SEED=%llu)\n", OMU_RAY_UNIT, (unsigned long long)seed,
-              (unsigned long long)seed);
+  const uint64_t seed = omu::tb::seed(0x0517);
   omu::raytest::Rng r(seed);
 #if OMU_RAY_UNIT == OMU_UNIT_FDIV || OMU_RAY_UNIT == OMU_UNIT_FSQRT
   omu::Dut<V> dut;

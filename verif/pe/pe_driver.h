@@ -1,32 +1,22 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// PeDriver: drives a verilated omu_pe through its request/response ports with optional
-// random source idles and sink back-pressure, and mirrors every request into a PeModel.
+// PeDriver: drives a verilated omu_pe through its request/response ports under a handshake
+// pattern (source idles, sink back-pressure; tb.h), and mirrors every request into a PeModel.
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <deque>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "omu/sim/dut.h"
 #include "omu/model/pe_model.h"
+#include "tb.h"
 
 namespace omu::tb {
-
-// Handshake pattern: probability (in %) that the source inserts an idle cycle before a
-// request, and that the sink holds rsp_ready low in a cycle.
-struct Pattern {
-  const char* name;
-  int src_idle_pct;
-  int sink_stall_pct;
-};
-
-inline std::ostream& operator<<(std::ostream& os, const Pattern& p) { return os << p.name; }
 
 constexpr uint8_t kOpUpdate = 0, kOpQuery = 1, kOpRead = 2, kOpClear = 3;
 
@@ -69,8 +59,8 @@ PeRsp decode_rsp(const W& w) {
 template <class V>
 class PeDriver {
  public:
-  PeDriver(Dut<V>& dut, unsigned rows, Pattern pat = {"none", 0, 0}, uint64_t seed = 1)
-      : dut_(dut), model_(rows), pat_(pat), rng_(seed) {
+  PeDriver(Dut<V>& dut, unsigned rows, const Pattern& pat = patterns::none(), uint64_t seed = 1)
+      : dut_(dut), model_(rows), src_(pat.src), sink_(pat.sink), dice_(seed) {
     set_params(default_params());
     dut_->req_valid_i = 0;
     dut_->rsp_ready_i = 0;
@@ -88,7 +78,7 @@ class PeDriver {
 
   // Issue a request; returns the cycles from first valid to acceptance.
   void send(uint8_t op, bool hit, const Key& k) {
-    while (pct(pat_.src_idle_pct)) cycle();
+    while (src_.hold(dice_)) cycle();
     dut_->req_valid_i = 1;
     dut_->req_i = pack_req(op, hit, k);
     for (;;) {
@@ -101,7 +91,7 @@ class PeDriver {
     }
     dut_->req_valid_i = 0;
     // Scramble the held data after the transfer: the PE must not depend on it.
-    dut_->req_i = rng_();
+    dut_->req_i = dice_.bits();
     dut_.eval();
   }
 
@@ -212,9 +202,7 @@ class PeDriver {
   }
 
  private:
-  bool pct(int p) { return p > 0 && int(rng_() % 100) < p; }
-
-  void drive_sink() { dut_->rsp_ready_i = pct(pat_.sink_stall_pct) ? 0 : 1; }
+  void drive_sink() { dut_->rsp_ready_i = sink_.hold(dice_) ? 0 : 1; }
 
   void collect() {
     if (dut_->rsp_valid_o && dut_->rsp_ready_i) rsps_.push_back(decode_rsp(dut_->rsp_o));
@@ -246,8 +234,8 @@ class PeDriver {
   Dut<V>& dut_;
   PeModel model_;
   PeParams params_;
-  Pattern pat_;
-  std::mt19937_64 rng_;
+  Throttle src_, sink_;
+  Dice dice_;  // the pattern's decisions and the junk on idle inputs
   std::deque<PeRsp> rsps_;
   std::string replay_;
   uint64_t queries_ = 0;

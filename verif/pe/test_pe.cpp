@@ -212,13 +212,10 @@ class PeRandom : public ::testing::TestWithParam<Pattern> {
 };
 
 TEST_P(PeRandom, ClusteredChurnMatchesModel) {
-  const uint64_t seed = omu::test_seed(0x5eed0000 + GetParam().src_idle_pct * 7 + GetParam().sink_stall_pct);
-  const std::string replay = "OMU_SEED=" + std::to_string(seed) + " " +
-                             "verif/pe/test_pe --gtest_filter='*" + omu::current_test_name() + "*'";
-  std::printf("[seed] %s\n", replay.c_str());
+  const uint64_t seed = omu::tb::seed(0x5eed0000 + GetParam().src.pct() * 7 + GetParam().sink.pct());
   omu::Dut<Vomu_pe> dut;
   Pe pe(dut, kRows, GetParam(), seed);
-  pe.set_replay(replay);
+  pe.set_replay(omu::tb::replay(seed));
   std::mt19937_64 rng(seed);
   // Keys in an 8^3 box, in phases that drive whole sub-boxes to a clamp (prunes, cascades)
   // and then poke single voxels inside them (expansions).
@@ -238,13 +235,10 @@ TEST_P(PeRandom, ClusteredChurnMatchesModel) {
 }
 
 TEST_P(PeRandom, SparseKeysMatchModel) {
-  const uint64_t seed = omu::test_seed(0xabc0000 + GetParam().src_idle_pct * 7 + GetParam().sink_stall_pct);
-  const std::string replay = "OMU_SEED=" + std::to_string(seed) + " " +
-                             "verif/pe/test_pe --gtest_filter='*" + omu::current_test_name() + "*'";
-  std::printf("[seed] %s\n", replay.c_str());
+  const uint64_t seed = omu::tb::seed(0xabc0000 + GetParam().src.pct() * 7 + GetParam().sink.pct());
   omu::Dut<Vomu_pe> dut;
   Pe pe(dut, kRows, GetParam(), seed);
-  pe.set_replay(replay);
+  pe.set_replay(omu::tb::replay(seed));
   std::mt19937_64 rng(seed);
   std::vector<Key> seen;
   for (int i = 0; i < 600; ++i) {
@@ -259,9 +253,9 @@ TEST_P(PeRandom, SparseKeysMatchModel) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Handshake, PeRandom,
-                         ::testing::Values(Pattern{"NoStall", 0, 0}, Pattern{"SourceIdle", 40, 0},
-                                           Pattern{"SinkStall", 0, 60},
-                                           Pattern{"BothRandom", 30, 50}),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         ::testing::Values(omu::tb::patterns::none(), omu::tb::patterns::source_idle(40),
+                                           omu::tb::patterns::sink_stall(60),
+                                           omu::tb::patterns::both_random(30, 50)),
+                         [](const auto& info) { return info.param.name; });
 
 }  // namespace

@@ -94,12 +94,10 @@ TEST(PeMemFull, ExpansionRefusedInsideAFullMap) {
 }
 
 TEST(PeMemFull, StackReuseKeepsRowsBoundedUnderChurn) {
-  const uint64_t seed = omu::test_seed(77);
-  std::printf("[seed] OMU_SEED=%llu verif/pe/test_pe_memfull --gtest_filter='*Churn*'\n",
-              static_cast<unsigned long long>(seed));
+  const uint64_t seed = omu::tb::seed(77);
   omu::Dut<Vomu_pe> dut;
-  Pe pe(dut, kRows, {"none", 0, 0}, seed);
-  pe.set_replay("OMU_SEED=" + std::to_string(seed));
+  Pe pe(dut, kRows, omu::tb::patterns::none(), seed);
+  pe.set_replay(omu::tb::replay(seed));
   std::mt19937_64 rng(seed);
   const Key b{0x3000, 0x3000, 0x3000};
   unsigned max_used = 0;

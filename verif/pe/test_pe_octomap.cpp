@@ -141,9 +141,7 @@ Key octant_key(int octant, uint16_t x, uint16_t y, uint16_t z) {
 }
 
 TEST(PeOctomap, RandomKeys) {
-  const uint64_t seed = omu::test_seed(2024);
-  std::printf("[seed] OMU_SEED=%llu verif/pe/test_pe --gtest_filter='PeOctomap.RandomKeys'\n",
-              (unsigned long long)seed);
+  const uint64_t seed = omu::tb::seed(2024);
   std::mt19937_64 rng(seed);
   std::vector<VoxelUpdate> ups;
   for (int i = 0; i < 4000; ++i) {
@@ -156,9 +154,7 @@ TEST(PeOctomap, RandomKeys) {
 }
 
 TEST(PeOctomap, ClusteredCascades) {
-  const uint64_t seed = omu::test_seed(99);
-  std::printf("[seed] OMU_SEED=%llu verif/pe/test_pe --gtest_filter='PeOctomap.ClusteredCascades'\n",
-              (unsigned long long)seed);
+  const uint64_t seed = omu::tb::seed(99);
   std::mt19937_64 rng(seed);
   std::vector<VoxelUpdate> ups;
   // Sweep whole 16^3 blocks to a clamp (prunes cascade up to depth 12), then poke them.

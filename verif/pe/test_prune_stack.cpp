@@ -11,14 +11,13 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <filesystem>
 #include <random>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "Vomu_prune_stack.h"
 #include "omu/sim/dut.h"
+#include "tb.h"
 
 #ifndef OMU_STACK_DEPTH
 #error "OMU_STACK_DEPTH must match -GDepth (set in CMakeLists.txt)"
@@ -29,17 +28,6 @@ namespace {
 constexpr unsigned kDepth = OMU_STACK_DEPTH;
 constexpr uint32_t kMask = (1u << OMU_STACK_WIDTH) - 1;
 using Dut = omu::Dut<Vomu_prune_stack>;
-
-// Print the seed and the exact command that replays this test.
-uint64_t announce_seed(uint64_t fallback) {
-  const uint64_t seed = omu::test_seed(fallback);
-  std::error_code ec;
-  auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  std::printf("[seed] %llu  replay: OMU_SEED=%llu %s --gtest_filter='%s'\n",
-              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed),
-              ec ? "test_stack" : exe.c_str(), omu::current_test_name().c_str());
-  return seed;
-}
 
 enum class Op { kIdle, kPush, kPop, kPushPop };
 
@@ -119,7 +107,7 @@ class StackBench {
 // Random sequences
 // ----------------------------------------------------------------------------------------------
 TEST(Stack, RandomAgainstVector) {
-  const uint64_t seed = announce_seed(0x57ac0001);
+  const uint64_t seed = omu::tb::seed(0x57ac0001);
   std::mt19937_64 rng(seed);
   StackBench b;
   unsigned full_hits = 0, empty_hits = 0, pop_pop = 0, pop_push = 0, pushpop = 0, clears = 0;

@@ -9,15 +9,13 @@
 #include <cstdint>
 #include <cstdio>
 #include <deque>
-#include <filesystem>
 #include <ostream>
-#include <random>
 #include <string>
-#include <system_error>
 #include <tuple>
 
 #include "Vomu_fifo.h"
 #include "omu/sim/dut.h"
+#include "tb.h"
 
 #ifndef OMU_FIFO_DEPTH
 #error "OMU_FIFO_DEPTH must match -GDepth (set in CMakeLists.txt)"
@@ -40,63 +38,23 @@ constexpr unsigned kDepth = OMU_FIFO_DEPTH;
 constexpr uint32_t kMask = (OMU_FIFO_WIDTH >= 32) ? 0xffffffffu : ((1u << OMU_FIFO_WIDTH) - 1);
 using Dut = omu::Dut<Vomu_fifo>;
 
-// Print the seed and the exact command that replays this test.
-uint64_t announce_seed(uint64_t fallback) {
-  const uint64_t seed = omu::test_seed(fallback);
-  std::error_code ec;
-  auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  std::printf("[seed] %llu  replay: OMU_SEED=%llu %s --gtest_filter='%s'\n",
-              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed),
-              ec ? "test_fifo" : exe.c_str(), omu::current_test_name().c_str());
-  return seed;
-}
+// The activity of one side, crossed in the matrix: when the source holds back a new word,
+// when the sink holds out_ready_i low (each side draws from its own Dice).
+struct Side {
+  unsigned id;  // in the seed of the matrix test
+  const char* name;
+  omu::Gate gate;
+};
 
-// Activity pattern of one side: next() says whether the source offers a new word (source)
-// or whether the sink is ready (sink) in the coming cycle.
-enum class Kind { kAlways, kRandom50, kBursts, kStallThenFree };
-
-const char* kind_name(Kind k) {
-  switch (k) {
-    case Kind::kAlways: return "Always";
-    case Kind::kRandom50: return "Random50";
-    case Kind::kBursts: return "Bursts";
-    case Kind::kStallThenFree: return "StallThenFree";
-  }
-  return "?";
-}
+const Side kSides[] = {
+    {0, "Always", omu::Gate::never()},
+    {1, "Random50", omu::Gate::chance(1, 2)},
+    {2, "Bursts", omu::Gate::bursts(8)},                // runs of 1..8 cycles, active and idle in turn
+    {3, "StallThenFree", omu::Gate::periodic(20, 60)},  // 20 cycles stalled (longer than the FIFO), 40 free
+};
 
 // Readable GetParam() in gtest's output.
-void PrintTo(Kind k, std::ostream* os) { *os << kind_name(k); }
-
-class Pattern {
- public:
-  Pattern(Kind kind, uint64_t seed) : kind_(kind), rng_(seed) {}
-
-  bool next() {
-    ++t_;
-    switch (kind_) {
-      case Kind::kAlways: return true;
-      case Kind::kRandom50: return (rng_() & 1) != 0;
-      case Kind::kBursts:
-        if (run_ == 0) {  // new run of 1..8 cycles, alternately active and idle
-          on_ = !on_;
-          run_ = 1 + static_cast<int>(rng_() % 8);
-        }
-        --run_;
-        return on_;
-      case Kind::kStallThenFree:  // 20 cycles stalled (longer than the FIFO), 40 free
-        return (t_ % 60) >= 20;
-    }
-    return true;
-  }
-
- private:
-  Kind kind_;
-  std::mt19937_64 rng_;
-  uint64_t t_ = 0;
-  int run_ = 0;
-  bool on_ = false;
-};
+void PrintTo(const Side& s, std::ostream* os) { *os << s.name; }
 
 // Checks every status output against the reference queue (call after eval()).
 void check_status(Dut& dut, const std::deque<uint32_t>& q) {
@@ -115,16 +73,17 @@ void quiet_inputs(Dut& dut) {
   dut->out_ready_i = 0;
 }
 
-// One stream of `n` words from a source to a sink; clr_prob > 0 flushes at random.
+// One stream of `n` words from a source to a sink; clr_one_in > 0 flushes in one cycle of
+// that many, at random.
 struct StreamResult {
   unsigned sent = 0, received = 0, dropped = 0;
   uint64_t cycles = 0;
 };
 
-void run_stream(Dut& dut, Kind src_kind, Kind snk_kind, uint64_t seed, unsigned n,
+void run_stream(Dut& dut, const Side& src_side, const Side& snk_side, uint64_t seed, unsigned n,
                 unsigned clr_one_in, StreamResult* res) {
-  std::mt19937_64 rng(seed ^ 0xd1b54a32d192ed03ULL);
-  Pattern src(src_kind, seed + 1), snk(snk_kind, seed + 2);
+  omu::Dice data_dice(seed ^ 0xd1b54a32d192ed03ULL), src_dice(seed + 1), snk_dice(seed + 2);
+  omu::Throttle src(src_side.gate), snk(snk_side.gate);
   std::deque<uint32_t> q;
   bool valid = false;
   uint32_t data = 0;
@@ -133,16 +92,16 @@ void run_stream(Dut& dut, Kind src_kind, Kind snk_kind, uint64_t seed, unsigned 
 
   while (res->received + res->dropped < n) {
     ASSERT_LT(dut.cycle() - start, limit) << "stream stalled";
-    const bool offer = src.next();
+    const bool offer = !src.hold(src_dice);
     if (!valid && offer && res->sent < n) {
       valid = true;
-      data = static_cast<uint32_t>(rng()) & kMask;
+      data = static_cast<uint32_t>(data_dice.bits()) & kMask;
     }
-    const bool clr = clr_one_in != 0 && (rng() % clr_one_in) == 0;
+    const bool clr = clr_one_in != 0 && data_dice.chance(1, clr_one_in);
     dut->clr_i = clr;
     dut->in_valid_i = valid;
-    dut->in_data_i = valid ? data : (static_cast<uint32_t>(rng()) & kMask);
-    dut->out_ready_i = snk.next();
+    dut->in_data_i = valid ? data : (static_cast<uint32_t>(data_dice.bits()) & kMask);
+    dut->out_ready_i = !snk.hold(snk_dice);
     dut.eval();
     check_status(dut, q);
     if (testing::Test::HasFatalFailure()) return;
@@ -175,25 +134,24 @@ void run_stream(Dut& dut, Kind src_kind, Kind snk_kind, uint64_t seed, unsigned 
 // ----------------------------------------------------------------------------------------------
 // Source-idle x sink-back-pressure matrix
 // ----------------------------------------------------------------------------------------------
-class FIFO_PATTERNS : public testing::TestWithParam<std::tuple<Kind, Kind>> {};
+class FIFO_PATTERNS : public testing::TestWithParam<std::tuple<Side, Side>> {};
 
 TEST_P(FIFO_PATTERNS, Scoreboard) {
-  const auto [src_kind, snk_kind] = GetParam();
-  const uint64_t seed = announce_seed(0xf1f0 + 16 * static_cast<uint64_t>(src_kind) +
-                                      static_cast<uint64_t>(snk_kind));
+  const auto [src, snk] = GetParam();
+  const uint64_t seed = omu::tb::seed(0xf1f0 + 16 * uint64_t{src.id} + uint64_t{snk.id});
   Dut dut;
   quiet_inputs(dut);
   dut.reset();
   constexpr unsigned kWords = 20000;
   StreamResult res;
-  run_stream(dut, src_kind, snk_kind, seed, kWords, 0, &res);
+  run_stream(dut, src, snk, seed, kWords, 0, &res);
   if (HasFatalFailure()) return;
   // Ordering and data were checked on every pop; here: no loss, no duplication.
   EXPECT_EQ(res.sent, kWords);
   EXPECT_EQ(res.received, kWords);
   EXPECT_EQ(res.dropped, 0u);
   EXPECT_TRUE(dut->empty_o);
-  if (src_kind == Kind::kAlways && snk_kind == Kind::kAlways) {
+  if (src.gate.kind == omu::Gate::Kind::kNever && snk.gate.kind == omu::Gate::Kind::kNever) {
     // Full rate: one word per cycle for Depth >= 2; Depth 1 alternates (in_ready = !full).
     const uint64_t per_word = kDepth >= 2 ? 1 : 2;
     EXPECT_LE(res.cycles, per_word * kWords + 4);
@@ -201,13 +159,10 @@ TEST_P(FIFO_PATTERNS, Scoreboard) {
   EXPECT_FALSE(dut.error()) << "an assertion fired";
 }
 
-const Kind kKinds[] = {Kind::kAlways, Kind::kRandom50, Kind::kBursts, Kind::kStallThenFree};
-
 INSTANTIATE_TEST_SUITE_P(
-    FIFO_MATRIX, FIFO_PATTERNS, testing::Combine(testing::ValuesIn(kKinds), testing::ValuesIn(kKinds)),
+    FIFO_MATRIX, FIFO_PATTERNS, testing::Combine(testing::ValuesIn(kSides), testing::ValuesIn(kSides)),
     [](const testing::TestParamInfo<FIFO_PATTERNS::ParamType>& info) {
-      return std::string("Src") + kind_name(std::get<0>(info.param)) + "_Sink" +
-             kind_name(std::get<1>(info.param));
+      return std::string("Src") + std::get<0>(info.param).name + "_Sink" + std::get<1>(info.param).name;
     });
 
 // ----------------------------------------------------------------------------------------------
@@ -281,19 +236,19 @@ TEST(FIFO_SUITE, FillToFullThenDrain) {
 
 // in_ready_o and out_valid_o depend on the FIFO state only.
 TEST(FIFO_SUITE, NoCombinationalPathBetweenSides) {
-  const uint64_t seed = announce_seed(0xc0b1);
-  std::mt19937_64 rng(seed);
+  const uint64_t seed = omu::tb::seed(0xc0b1);
+  omu::Dice dice(seed);
   Dut dut;
   quiet_inputs(dut);
   dut.reset();
   bool pending = false;  // source word offered and not yet taken (held while stalled)
   uint32_t data = 0;
   for (int cyc = 0; cyc < 500; ++cyc) {
-    if (!pending && (rng() & 1)) {
+    if (!pending && (dice.bits() & 1)) {
       pending = true;
-      data = static_cast<uint32_t>(rng()) & kMask;
+      data = static_cast<uint32_t>(dice.bits()) & kMask;
     }
-    const bool ready = rng() & 1;
+    const bool ready = dice.bits() & 1;
     dut->in_valid_i = pending;
     dut->in_data_i = data;
     dut->out_ready_i = ready;
@@ -351,13 +306,13 @@ TEST(FIFO_SUITE, FlushEmptiesAndDropsSameCycleTransfers) {
 }
 
 TEST(FIFO_SUITE, RandomFlushScoreboard) {
-  const uint64_t seed = announce_seed(0xf1a5);
+  const uint64_t seed = omu::tb::seed(0xf1a5);
   Dut dut;
   quiet_inputs(dut);
   dut.reset();
   constexpr unsigned kWords = 20000;
   StreamResult res;
-  run_stream(dut, Kind::kRandom50, Kind::kBursts, seed, kWords, 40, &res);
+  run_stream(dut, kSides[1], kSides[2], seed, kWords, 40, &res);
   if (HasFatalFailure()) return;
   EXPECT_EQ(res.sent, kWords);
   EXPECT_EQ(res.received + res.dropped, kWords);

@@ -2,10 +2,11 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // RayDriver: drives a verilated omu_ray_caster with points (and their per-point
-// configuration) under random source idles and sink back-pressure, collects the voxel stream
-// and the outcome pulses, and mirrors every point into omu::RayCasterModel. After run(),
-// expect_equal() compares the RTL against the model bit for bit: the voxel sequence (key and
-// hit), the sequence of outcomes (ray_o / rej_nan_o / rej_range_o, one per point, in order).
+// configuration) under a handshake pattern (source idles, sink back-pressure; tb.h), collects
+// the voxel stream and the outcome pulses, and mirrors every point into
+// omu::RayCasterModel. After run(), expect_equal() compares the RTL against the model bit for
+// bit: the voxel sequence (key and hit), the sequence of outcomes (ray_o / rej_nan_o /
+// rej_range_o, one per point, in order).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -13,31 +14,20 @@
 #include <cstdint>
 #include <cstdio>
 #include <deque>
-#include <ostream>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "omu/sim/dut.h"
 #include "omu/model/ray_model.h"
+#include "tb.h"
 
 namespace omu::tb {
-
-// Handshake pattern: probability (in %) that the source inserts an idle cycle before a point,
-// and that the sink holds vox_ready_i low in a cycle.
-struct RayPattern {
-  const char* name;
-  int src_idle_pct;
-  int sink_stall_pct;
-};
-
-inline std::ostream& operator<<(std::ostream& os, const RayPattern& p) { return os << p.name; }
 
 template <class V>
 class RayDriver {
  public:
-  RayDriver(Dut<V>& dut, RayPattern pat, uint64_t seed, unsigned frac_w, TieRule tie)
-      : dut_(dut), pat_(pat), rng_(seed), model_(frac_w, tie) {
+  RayDriver(Dut<V>& dut, const Pattern& pat, uint64_t seed, unsigned frac_w, TieRule tie)
+      : dut_(dut), src_(pat.src), sink_(pat.sink), dice_(seed), model_(frac_w, tie) {
     dut_->pt_valid_i = 0;
     dut_->vox_ready_i = 0;
     set_cfg(RayConfig{});
@@ -62,14 +52,14 @@ class RayDriver {
     bool presenting = false;
     unsigned idle_cycles = 0;
     while (dut_.cycle() - start < max_cycles) {
-      if (!presenting && !queue_.empty() && !pct(pat_.src_idle_pct)) {
+      if (!presenting && !queue_.empty() && !src_.hold(dice_)) {
         const Item& it = queue_.front();
         set_cfg(it.cfg);
         set_pt(it.pt);
         dut_->pt_valid_i = 1;
         presenting = true;
       }
-      dut_->vox_ready_i = pct(pat_.sink_stall_pct) ? 0 : 1;
+      dut_->vox_ready_i = sink_.hold(dice_) ? 0 : 1;
       dut_.eval();
       const bool pt_fire = dut_->pt_valid_i && dut_->pt_ready_o;
       if (dut_->vox_valid_o && dut_->vox_ready_i) {
@@ -88,12 +78,12 @@ class RayDriver {
         dut_->pt_valid_i = 0;
         // Scramble the inputs after the transfer: the RTL must have sampled them.
         RayConfig junk;
-        junk.scale = uint32_t(rng_());
-        for (uint32_t& o : junk.origin) o = uint32_t(rng_());
-        junk.max_range = uint32_t(rng_());
+        junk.scale = uint32_t(dice_.bits());
+        for (uint32_t& o : junk.origin) o = uint32_t(dice_.bits());
+        junk.max_range = uint32_t(dice_.bits());
         set_cfg(junk);
         RayPoint jp;
-        for (uint32_t& p : jp.p) p = uint32_t(rng_());
+        for (uint32_t& p : jp.p) p = uint32_t(dice_.bits());
         set_pt(jp);
       }
       if (queue_.empty() && !presenting && dut_->idle_o) {
@@ -139,8 +129,6 @@ class RayDriver {
   Dut<V>& dut() { return dut_; }
 
  private:
-  bool pct(int p) { return p > 0 && int(rng_() % 100) < p; }
-
   void set_cfg(const RayConfig& c) {
     dut_->cfg_scale_i = c.scale;
     dut_->cfg_origin_x_i = c.origin[0];
@@ -155,8 +143,8 @@ class RayDriver {
   }
 
   Dut<V>& dut_;
-  RayPattern pat_;
-  std::mt19937_64 rng_;
+  Throttle src_, sink_;
+  Dice dice_;  // the pattern's decisions and the junk on idle inputs
   RayCasterModel model_;
   std::deque<Item> queue_;
   std::vector<RayVoxel> want_, got_;

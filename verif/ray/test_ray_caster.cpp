@@ -41,7 +41,8 @@
 using omu::RayConfig;
 using omu::RayPoint;
 using omu::f32_bits;
-using omu::tb::RayPattern;
+using omu::tb::Pattern;
+namespace patterns = omu::tb::patterns;
 using Driver = omu::tb::RayDriver<Vomu_ray_caster>;
 namespace rt = omu::raytest;
 
@@ -49,14 +50,6 @@ namespace {
 
 constexpr unsigned kFracW = OMU_RAY_FRACW;
 constexpr omu::TieRule kTie = static_cast<omu::TieRule>(OMU_RAY_TIE);
-
-std::string test_name() { return omu::current_test_name(); }
-
-void print_replay(uint64_t seed) {
-  std::printf("[ray] seed %llu, replay: OMU_SEED=%llu ./%s --gtest_filter='%s'\n", (unsigned long long)seed,
-              (unsigned long long)seed, kFracW == 20 && kTie == omu::TieRule::kLargerDeltaFirst ? "test_ray_caster" : "test_ray_caster_f16",
-              test_name().c_str());
-}
 
 RayConfig make_cfg(float scale, const float o[3], float max_range) {
   RayConfig c;
@@ -75,12 +68,11 @@ RayPoint make_pt(const float p[3]) {
 // ---------------------------------------------------------------------------------------------
 // Random rays under the handshake matrix
 // ---------------------------------------------------------------------------------------------
-class RayMatrix : public ::testing::TestWithParam<RayPattern> {};
+class RayMatrix : public ::testing::TestWithParam<Pattern> {};
 
 TEST_P(RayMatrix, RandomRaysMatchModel) {
-  const RayPattern pat = GetParam();
-  const uint64_t seed = omu::test_seed(0x7a1 + uint64_t(pat.src_idle_pct) * 131 + uint64_t(pat.sink_stall_pct));
-  print_replay(seed);
+  const Pattern pat = GetParam();
+  const uint64_t seed = omu::tb::seed(0x7a1 + uint64_t(pat.src.pct()) * 131 + uint64_t(pat.sink.pct()));
   omu::Dut<Vomu_ray_caster> dut;
   Driver drv(dut, pat, seed, kFracW, kTie);
   rt::Rng rng(seed);
@@ -103,23 +95,18 @@ TEST_P(RayMatrix, RandomRaysMatchModel) {
     drv.push(make_cfg(scale, o, mr), make_pt(p));
   }
   ASSERT_TRUE(drv.run()) << "timeout";
-  drv.expect_equal(std::string("pattern ") + pat.name);
+  drv.expect_equal("pattern " + pat.name);
   const auto& mc = drv.model_counters();
   std::printf("[ray] %s: %d points (%llu rays, %llu truncated, %llu NaN/Inf, %llu range), %llu voxels, "
               "%llu busy cycles\n",
-              pat.name, n, (unsigned long long)mc.rays, (unsigned long long)mc.truncated,
+              pat.name.c_str(), n, (unsigned long long)mc.rays, (unsigned long long)mc.truncated,
               (unsigned long long)mc.rej_nan, (unsigned long long)mc.rej_range, (unsigned long long)drv.voxels(),
               (unsigned long long)drv.busy_cycles());
 }
 
-const RayPattern kPatterns[] = {
-    {"src0_sink0", 0, 0},   {"src0_sink30", 0, 30},   {"src0_sink80", 0, 80},
-    {"src30_sink0", 30, 0}, {"src30_sink30", 30, 30}, {"src30_sink80", 30, 80},
-    {"src80_sink0", 80, 0}, {"src80_sink30", 80, 30}, {"src80_sink80", 80, 80},
-};
-
-INSTANTIATE_TEST_SUITE_P(Handshake, RayMatrix, ::testing::ValuesIn(kPatterns),
-                         [](const ::testing::TestParamInfo<RayPattern>& i) { return std::string(i.param.name); });
+// Source idles x sink stalls of 0, 30 and 80 %: src0_sink0 ... src80_sink80.
+INSTANTIATE_TEST_SUITE_P(Handshake, RayMatrix, ::testing::ValuesIn(patterns::random_grid({0, 30, 80})),
+                         [](const ::testing::TestParamInfo<Pattern>& i) { return i.param.name; });
 
 // ---------------------------------------------------------------------------------------------
 // Directed cases
@@ -130,7 +117,7 @@ class RayCasterTest : public ::testing::Test {
 };
 
 TEST_F(RayCasterTest, DirectedCases) {
-  Driver drv(dut, {"none", 0, 0}, 1, kFracW, kTie);
+  Driver drv(dut, patterns::none(), 1, kFracW, kTie);
   const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
   struct Case {
     float o[3], p[3], mr, scale;
@@ -170,17 +157,16 @@ TEST_F(RayCasterTest, DirectedCases) {
 }
 
 TEST_F(RayCasterTest, ResetInTheMiddleOfARay) {
-  const uint64_t seed = omu::test_seed(77);
-  print_replay(seed);
+  const uint64_t seed = omu::tb::seed(77);
   {
-    Driver drv(dut, {"none", 0, 0}, seed, kFracW, kTie);
+    Driver drv(dut, patterns::none(), seed, kFracW, kTie);
     const float o[3] = {0.1f, 0.2f, 0.3f}, p[3] = {80.0f, -40.0f, 20.0f};
     drv.push(make_cfg(5, o, 0), make_pt(p));
     drv.run(200);  // stops in the middle of the walk
     EXPECT_FALSE(dut->idle_o);
   }
   // A new driver resets the DUT; everything afterwards must be exact again.
-  Driver drv(dut, {"reset", 20, 20}, seed, kFracW, kTie);
+  Driver drv(dut, patterns::both_random(20, 20), seed, kFracW, kTie);
   EXPECT_TRUE(dut->idle_o);
   EXPECT_FALSE(dut->vox_valid_o);
   rt::Rng rng(seed);
@@ -197,7 +183,7 @@ TEST_F(RayCasterTest, ResetInTheMiddleOfARay) {
 // Throughput and per-point cost
 // ---------------------------------------------------------------------------------------------
 TEST_F(RayCasterTest, ThroughputLongRays) {
-  Driver drv(dut, {"none", 0, 0}, 5, kFracW, kTie);
+  Driver drv(dut, patterns::none(), 5, kFracW, kTie);
   rt::Rng rng(5);
   for (int i = 0; i < 40; ++i) {
     float o[3], d[3];
@@ -220,7 +206,7 @@ TEST_F(RayCasterTest, ThroughputLongRays) {
 TEST_F(RayCasterTest, ThroughputTruncatedRays) {
   // Max range 30 m at 0.2 m: truncated rays of >= 150 voxels; the square root and divisions of
   // the next ray hide behind the walk of the current one.
-  Driver drv(dut, {"none", 0, 0}, 6, kFracW, kTie);
+  Driver drv(dut, patterns::none(), 6, kFracW, kTie);
   rt::Rng rng(6);
   for (int i = 0; i < 40; ++i) {
     float o[3], d[3];
@@ -252,7 +238,7 @@ TEST_F(RayCasterTest, PerPointCost) {
   const Kind kinds[] = {{"no max range", 0.0f, 0.05f}, {"max range, inside", 30.0f, 0.05f},
                         {"max range, truncated", 0.01f, 0.05f}};
   for (const Kind& k : kinds) {
-    Driver drv(dut, {"none", 0, 0}, 7, kFracW, kTie);
+    Driver drv(dut, patterns::none(), 7, kFracW, kTie);
     const int n = 200;
     for (int i = 0; i < n; ++i) {
       const float o[3] = {0.01f, 0.01f, 0.01f}, p[3] = {0.01f + k.len, 0.01f, 0.01f};
@@ -265,7 +251,7 @@ TEST_F(RayCasterTest, PerPointCost) {
   }
   // Latency of one isolated ray: point accepted -> first voxel valid.
   for (const Kind& k : kinds) {
-    Driver drv(dut, {"none", 0, 0}, 8, kFracW, kTie);
+    Driver drv(dut, patterns::none(), 8, kFracW, kTie);
     const float o[3] = {0.1f, 0.1f, 0.1f}, p[3] = {2.1f, 0.1f, 0.1f};
     const float mr = k.mr == 0.01f ? 1.0f : k.mr;  // truncated at 1 m: voxels to see
     drv.push(make_cfg(5, o, mr), make_pt(p));
@@ -294,7 +280,7 @@ TEST_F(RayCasterTest, PerPointCost) {
 // ---------------------------------------------------------------------------------------------
 TEST_F(RayCasterTest, ScanDatPrefixMatchesModel) {
   const auto scans = omu::ref::load_scan_dat(std::string(OMU_REPO_DATA) + "/scan.dat.bz2");
-  Driver drv(dut, {"scan", 10, 10}, 9, kFracW, kTie);
+  Driver drv(dut, patterns::both_random(10, 10), 9, kFracW, kTie);
   const auto& s = scans.front();
   const float o[3] = {s.origin.x(), s.origin.y(), s.origin.z()};
   const size_t n = std::min<size_t>(s.points.size(), 1500);
@@ -310,7 +296,7 @@ TEST_F(RayCasterTest, ScanDatPrefixMatchesModel) {
 // Cycles per voxel on the real scans, sink always ready, points back to back.
 uint64_t scan_run(omu::Dut<Vomu_ray_caster>& dut, const std::vector<omu::ref::Scan>& scans, float scale, float mr,
                   size_t max_points, const char* label) {
-  Driver drv(dut, {"none", 0, 0}, 10, kFracW, kTie);
+  Driver drv(dut, patterns::none(), 10, kFracW, kTie);
   size_t n = 0;
   for (const auto& s : scans) {
     const float o[3] = {s.origin.x(), s.origin.y(), s.origin.z()};

@@ -19,9 +19,9 @@
 #include <random>
 #include <vector>
 
-#include "omu/sim/dut.h"  // omu::test_seed
 #include "omu/model/ray_model.h"
 #include "ray_gen.h"
+#include "tb.h"
 
 using omu::f32_bits;
 using omu::f32_from_bits;
@@ -39,10 +39,7 @@ bool same(uint32_t got, float want) {
 }
 
 TEST(RaySoftFloat, MatchesHostFpu) {
-  const uint64_t seed = omu::test_seed(0x5f0001);
-  std::printf("[ray] soft-float seed %llu (replay: OMU_SEED=%llu)\n", (unsigned long long)seed,
-              (unsigned long long)seed);
-  Rng r(seed);
+  Rng r(omu::tb::seed(0x5f0001));
   const uint64_t n = 2000000;
   uint64_t bad[5] = {0, 0, 0, 0, 0};
   for (uint64_t i = 0; i < n; ++i) {
@@ -66,7 +63,7 @@ TEST(RaySoftFloat, MatchesHostFpu) {
 }
 
 TEST(RaySoftFloat, LeSquareMatchesDoubleSqrt) {
-  Rng r(omu::test_seed(0x5f0002));
+  Rng r(omu::tb::seed(0x5f0002));
   for (int i = 0; i < 2000000; ++i) {
     uint32_t m = rand_f32(r) & 0x7fffffffu;
     if (!sf::is_finite(m) || m == 0) m = 0x41f00000u;  // 30.0
@@ -90,7 +87,7 @@ bool octomap_beyond(const octomap::point3d& o, const octomap::point3d& p, float 
 }
 
 TEST(RayMaxRange, MatchesOctomapFloatCode) {
-  Rng r(omu::test_seed(0x5f0003));
+  Rng r(omu::tb::seed(0x5f0003));
   std::uniform_real_distribution<float> u(-200.0f, 200.0f);
   uint64_t beyond = 0;
   for (int i = 0; i < 1000000; ++i) {
@@ -123,7 +120,7 @@ TEST(RayMaxRange, MatchesOctomapFloatCode) {
 }
 
 TEST(RayKeys, MatchCoordToKeyChecked) {
-  Rng r(omu::test_seed(0x5f0004));
+  Rng r(omu::tb::seed(0x5f0004));
   for (double res : {0.2, 0.1, 0.05}) {
     octomap::OcTree tree(res);
     const float scale = static_cast<float>(1.0 / res);

@@ -31,11 +31,11 @@
 #include <string>
 #include <vector>
 
-#include "omu/sim/dut.h"  // omu::test_seed
 #include "omu/ref/octomap_ref.h"
 #include "omu/model/ray_model.h"
 #include "ray_compare.h"
 #include "ray_gen.h"
+#include "tb.h"
 
 using omu::Key;
 using omu::RayCasterModel;
@@ -327,11 +327,10 @@ const Bounds& bounds_for(double res) {
 }
 
 TEST(RayVsOctomap, RandomRays02) {
-  const uint64_t seed = omu::test_seed(0x5eed0001);
+  const uint64_t seed = omu::tb::seed(0x5eed0001);
   const uint64_t total = env_u64("OMU_RAY_RAYS", 2000000);
-  std::printf("[ray] seed %llu (replay: OMU_SEED=%llu), %llu random rays at 0.2 m, model FracW %u tie rule %d\n",
-              (unsigned long long)seed, (unsigned long long)seed, (unsigned long long)total, model_frac_w(),
-              int(model_tie()));
+  std::printf("[ray] %llu random rays at 0.2 m, model FracW %u tie rule %d\n", (unsigned long long)total,
+              model_frac_w(), int(model_tie()));
   print_header();
   Stats all;
   all.name = "0.20m all random";
@@ -340,10 +339,9 @@ TEST(RayVsOctomap, RandomRays02) {
 }
 
 TEST(RayVsOctomap, RandomRays01And005) {
-  const uint64_t seed = omu::test_seed(0x5eed0002);
+  const uint64_t seed = omu::tb::seed(0x5eed0002);
   const uint64_t total = env_u64("OMU_RAY_RAYS", 2000000) / 10;
-  std::printf("[ray] seed %llu (replay: OMU_SEED=%llu), %llu random rays each at 0.1 and 0.05 m\n",
-              (unsigned long long)seed, (unsigned long long)seed, (unsigned long long)total);
+  std::printf("[ray] %llu random rays each at 0.1 and 0.05 m\n", (unsigned long long)total);
   print_header();
   for (double res : {0.1, 0.05}) {
     Stats all;

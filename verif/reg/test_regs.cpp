@@ -14,18 +14,23 @@
 #include <cstdint>
 #include <cstdio>
 #include <deque>
-#include <filesystem>
 #include <map>
+#include <ostream>
 #include <random>
 #include <string>
-#include <system_error>
 #include <tuple>
 #include <vector>
 
 #include "Vomu_regs.h"
 #include "omu/driver/axil.h"
 #include "omu/sim/dut.h"
+#include "tb.h"
 #include "omu/driver/omu_regs.h"
+
+namespace omu {
+// Readable GetParam() in gtest's output (the AW/W order of the traffic matrix).
+void PrintTo(AxiLiteTiming::Order o, std::ostream* os) { *os << AxiLiteTiming::order_name(o); }
+}  // namespace omu
 
 namespace {
 
@@ -36,17 +41,6 @@ using Bus = omu::VerilatedAxiLite<Vomu_regs>;
 using regs::Access;
 using regs::FieldInfo;
 using regs::RegInfo;
-
-// Print the seed and the exact command that replays this test.
-uint64_t announce_seed(uint64_t fallback) {
-  const uint64_t seed = omu::test_seed(fallback);
-  std::error_code ec;
-  auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  std::printf("[seed] %llu  replay: OMU_SEED=%llu %s --gtest_filter='%s'\n",
-              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed),
-              ec ? "test_regs" : exe.c_str(), omu::current_test_name().c_str());
-  return seed;
-}
 
 std::string hex(uint64_t v) {
   char b[24];
@@ -260,7 +254,7 @@ struct Transfer {
 
 class HwSide {
  public:
-  HwSide(Dut& dut, uint64_t seed) : dut_(dut), rng_(seed) {
+  HwSide(Dut& dut, uint64_t seed) : dut_(dut), dice_(seed) {
     for (const auto& r : regs::kRegisters) {
       if (r.reg2hw_valid_lsb >= 0) pushes_.push_back(&r);
       if (r.reg2hw_qe_lsb >= 0) pulse_bits_.push_back(r.reg2hw_qe_lsb);
@@ -271,8 +265,9 @@ class HwSide {
     }
   }
 
-  unsigned ready_pct = 100;  // chance per cycle that a push register's ready is high
-  bool force_ready = false;  // with ready_pct 0: ready high this cycle only if set
+  // When a push register's ready is low (never by default).
+  void set_push_stall(omu::Gate g) { push_ready_ = omu::Throttle(g); }
+  bool force_ready = false;  // ready high this cycle whatever the gate says
 
   void operator()() {
     auto& o = dut_->reg2hw_o;
@@ -288,7 +283,7 @@ class HwSide {
     set_requests_.clear();
     for (const RegInfo* r : pushes_) {
       const bool valid = get_bits(o, static_cast<unsigned>(r->reg2hw_valid_lsb), 1);
-      const bool ready = force_ready || (ready_pct > 0 && (rng_() % 100) < ready_pct);
+      const bool ready = force_ready || push_ready_.pass(dice_);
       set_bits(dut_->hw2reg_i, static_cast<unsigned>(r->hw2reg_ready_lsb), 1, ready);
       if (valid) ++valid_cycles[r];
       if (valid && ready) {  // taken at the coming edge
@@ -324,7 +319,8 @@ class HwSide {
 
  private:
   Dut& dut_;
-  std::mt19937_64 rng_;
+  omu::Dice dice_;
+  omu::Throttle push_ready_;
   std::vector<const RegInfo*> pushes_;
   std::vector<int> pulse_bits_;
   std::vector<int> set_requests_, set_active_;
@@ -405,7 +401,7 @@ std::vector<uint32_t> unmapped_words(const RegFileModel& m) {
 // Reset values
 // ---------------------------------------------------------------------------------------------
 TEST(Regs, ResetValuesReadBack) {
-  Bench tb(announce_seed(1));
+  Bench tb(omu::tb::seed(1));
   tb.check_reg2hw("after reset");
   // Every word, against the model (constants and resets from the table, ro = hw2reg = 0).
   for (const auto& [addr, w] : tb.model.words()) tb.expect_read(addr, w.reg->name);
@@ -435,7 +431,7 @@ TEST(Regs, ResetValuesReadBack) {
 // ro registers show the hardware's value; 64-bit reads are atomic LO-then-HI
 // ---------------------------------------------------------------------------------------------
 TEST(Regs, ReadOnlyRegistersShowHardware) {
-  const uint64_t seed = announce_seed(2);
+  const uint64_t seed = omu::tb::seed(2);
   std::mt19937_64 rng(seed);
   Bench tb(seed);
   for (int round = 0; round < 4; ++round) {
@@ -456,7 +452,7 @@ TEST(Regs, ReadOnlyRegistersShowHardware) {
 }
 
 TEST(Regs, SixtyFourBitReadIsAtomic) {
-  Bench tb(announce_seed(3));
+  Bench tb(omu::tb::seed(3));
   const auto& cy = reg("CYCLES");
   const auto& f = field(cy, "value");
   tb.set_hw(cy, f, 0, 0x00000001ffffffffull);
@@ -483,7 +479,7 @@ TEST(Regs, SixtyFourBitReadIsAtomic) {
 // rw registers under every wstrb pattern
 // ---------------------------------------------------------------------------------------------
 TEST(Regs, ReadWriteAllStrobePatterns) {
-  const uint64_t seed = announce_seed(4);
+  const uint64_t seed = omu::tb::seed(4);
   std::mt19937_64 rng(seed);
   Bench tb(seed);
   unsigned n = 0;
@@ -518,7 +514,7 @@ TEST(Regs, ReadWriteAllStrobePatterns) {
 // SLVERR: read-only registers, unmapped and unaligned addresses
 // ---------------------------------------------------------------------------------------------
 TEST(Regs, WritesToReadOnlyRegistersAnswerSlverr) {
-  const uint64_t seed = announce_seed(5);
+  const uint64_t seed = omu::tb::seed(5);
   std::mt19937_64 rng(seed);
   Bench tb(seed);
   tb.randomize_hw(rng);
@@ -541,7 +537,7 @@ TEST(Regs, WritesToReadOnlyRegistersAnswerSlverr) {
 }
 
 TEST(Regs, UnmappedAndUnalignedAnswerSlverr) {
-  const uint64_t seed = announce_seed(6);
+  const uint64_t seed = omu::tb::seed(6);
   std::mt19937_64 rng(seed);
   Bench tb(seed);
   const auto gaps = unmapped_words(tb.model);
@@ -572,7 +568,7 @@ TEST(Regs, UnmappedAndUnalignedAnswerSlverr) {
 // w1c
 // ---------------------------------------------------------------------------------------------
 TEST(Regs, W1cSetByHardwareClearedByWritingOne) {
-  Bench tb(announce_seed(7));
+  Bench tb(omu::tb::seed(7));
   const auto& err = reg("ERR");
   for (unsigned i = 0; i < err.num_fields; ++i) {
     const auto& f = err.fields[i];
@@ -630,7 +626,7 @@ TEST(Regs, W1cSetByHardwareClearedByWritingOne) {
 // wo_pulse and qe: exactly one cycle per write
 // ---------------------------------------------------------------------------------------------
 TEST(Regs, CommandBitsPulseExactlyOneCycle) {
-  Bench tb(announce_seed(8));
+  Bench tb(omu::tb::seed(8));
   const auto& ctrl = reg("CTRL");
   std::map<int, uint64_t> expect;
   auto check = [&](const char* what) {
@@ -675,10 +671,10 @@ TEST(Regs, CommandBitsPulseExactlyOneCycle) {
 // push registers: B held while the hardware is not ready, one transfer, group registers
 // ---------------------------------------------------------------------------------------------
 TEST(Regs, PushHoldsWriteResponseUntilReady) {
-  const uint64_t seed = announce_seed(9);
+  const uint64_t seed = omu::tb::seed(9);
   std::mt19937_64 rng(seed);
   Bench tb(seed);
-  tb.hws.ready_pct = 0;
+  tb.hws.set_push_stall(omu::Gate::percent(100));
   for (const auto& r : regs::kRegisters) {
     if (r.reg2hw_valid_lsb < 0) continue;
     SCOPED_TRACE(r.name);
@@ -737,7 +733,7 @@ TEST(Regs, PushHoldsWriteResponseUntilReady) {
     EXPECT_EQ(tb.bus.last_resp(), AxiResp::kOkay);
   }
   // With ready always high, a push completes like any write.
-  tb.hws.ready_pct = 100;
+  tb.hws.set_push_stall(omu::Gate::never());
   const size_t n0 = tb.hws.transfers.size();
   const uint64_t c0 = tb.dut.cycle();
   for (int k = 0; k < 10; ++k) tb.bus.write32(regs::kPointZ, 0x40000000u + k);
@@ -750,17 +746,24 @@ TEST(Regs, PushHoldsWriteResponseUntilReady) {
 // ---------------------------------------------------------------------------------------------
 // Random traffic against the model, under master-side stall patterns
 // ---------------------------------------------------------------------------------------------
+// The master's valid delay and B/R stalls (AxiLiteTiming), and the push registers' ready on
+// the hardware side.
 struct StallPattern {
   const char* name;
   unsigned max_valid_delay;
-  unsigned bready_pct, rready_pct;
-  unsigned hw_ready_pct;  // push registers' ready
+  omu::Gate b_stall, r_stall;
+  omu::Gate push_stall;
 };
 
+void PrintTo(const StallPattern& p, std::ostream* os) {
+  *os << p.name << " (valid delay 0.." << p.max_valid_delay << ", B stalls " << omu::to_string(p.b_stall)
+      << ", R stalls " << omu::to_string(p.r_stall) << ", push stalls " << omu::to_string(p.push_stall) << ")";
+}
+
 const StallPattern kPatterns[] = {
-    {"NoStall", 0, 100, 100, 100},
-    {"RandomBackpressure", 3, 50, 50, 40},
-    {"HeavyBackpressure", 8, 15, 20, 10},
+    {"NoStall", 0, omu::Gate::never(), omu::Gate::never(), omu::Gate::never()},
+    {"RandomBackpressure", 3, omu::Gate::percent(50), omu::Gate::percent(50), omu::Gate::percent(60)},
+    {"HeavyBackpressure", 8, omu::Gate::percent(85), omu::Gate::percent(80), omu::Gate::percent(90)},
 };
 
 const omu::AxiLiteTiming::Order kOrders[] = {
@@ -768,9 +771,9 @@ const omu::AxiLiteTiming::Order kOrders[] = {
     omu::AxiLiteTiming::Order::kWFirst, omu::AxiLiteTiming::Order::kRandom};
 
 // One random session of `ops` operations, checked against the model as it goes.
-void run_traffic(Bench& tb, uint64_t seed, unsigned ops, unsigned hw_ready_pct) {
+void run_traffic(Bench& tb, uint64_t seed, unsigned ops, omu::Gate push_stall) {
   std::mt19937_64 rng(seed * 0x9e3779b97f4a7c15ull + 17);
-  tb.hws.ready_pct = hw_ready_pct;
+  tb.hws.set_push_stall(push_stall);
   std::vector<uint32_t> mapped, pushes, rws;
   for (const auto& [a, w] : tb.model.words()) {
     mapped.push_back(a);
@@ -878,17 +881,17 @@ class RegsTraffic
 
 TEST_P(RegsTraffic, RandomAgainstModel) {
   const auto [order, pat] = GetParam();
-  const uint64_t seed = announce_seed(0x7e65 + 16 * static_cast<uint64_t>(order) +
+  const uint64_t seed = omu::tb::seed(0x7e65 + 16 * static_cast<uint64_t>(order) +
                                       static_cast<uint64_t>(pat.max_valid_delay));
   omu::AxiLiteTiming t;
   t.order = order;
   t.max_valid_delay = pat.max_valid_delay;
   t.max_lead = 4;
-  t.bready_pct = pat.bready_pct;
-  t.rready_pct = pat.rready_pct;
+  t.b_stall = pat.b_stall;
+  t.r_stall = pat.r_stall;
   t.timeout_cycles = 5000;
   Bench tb(seed, t);
-  run_traffic(tb, seed, 4000, pat.hw_ready_pct);
+  run_traffic(tb, seed, 4000, pat.push_stall);
   std::printf("[traffic] %llu reads, %llu writes, %zu push transfers, %llu cycles\n",
               static_cast<unsigned long long>(tb.bus.reads()),
               static_cast<unsigned long long>(tb.bus.writes()), tb.hws.transfers.size(),
@@ -909,13 +912,13 @@ INSTANTIATE_TEST_SUITE_P(
 // Every output is a flip-flop: wiggling the inputs between edges changes no output
 // ---------------------------------------------------------------------------------------------
 TEST(Regs, NoCombinationalPathFromInputsToOutputs) {
-  const uint64_t seed = announce_seed(10);
+  const uint64_t seed = omu::tb::seed(10);
   std::mt19937_64 wig(seed ^ 0xabcdef);
   omu::AxiLiteTiming t;
   t.order = omu::AxiLiteTiming::Order::kRandom;
   t.max_valid_delay = 2;
-  t.bready_pct = 60;
-  t.rready_pct = 60;
+  t.b_stall = omu::Gate::percent(40);
+  t.r_stall = omu::Gate::percent(40);
   Bench tb(seed, t);
   auto& m = tb.dut.model();
   uint64_t checks = 0;
@@ -969,7 +972,7 @@ TEST(Regs, NoCombinationalPathFromInputsToOutputs) {
              m.s_axil_arprot) = in_ar;
     for (unsigned i = 0; i < kHwWords; ++i) m.hw2reg_i[i] = hw[i];
   };
-  run_traffic(tb, seed, 300, 30);
+  run_traffic(tb, seed, 300, omu::Gate::percent(70));
   EXPECT_GT(checks, 1000u);
   // The wiggling makes the DUT see (between edges) inputs that break the master protocol;
   // the assertions sample at edges only, where the legal inputs are restored.

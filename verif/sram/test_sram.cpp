@@ -9,27 +9,15 @@
 #include <array>
 #include <cstdint>
 #include <cstdio>
-#include <filesystem>
 #include <random>
-#include <system_error>
 
 #include "Vomu_sram_1rw.h"
 #include "omu/sim/dut.h"
+#include "tb.h"
 
 namespace {
 
 constexpr unsigned kDepth = 64;  // keep in sync with ARGS in CMakeLists.txt
-
-// Print the seed and the exact command that replays this test.
-uint64_t announce_seed(uint64_t fallback) {
-  const uint64_t seed = omu::test_seed(fallback);
-  std::error_code ec;
-  auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  std::printf("[seed] %llu  replay: OMU_SEED=%llu %s --gtest_filter='%s'\n",
-              static_cast<unsigned long long>(seed), static_cast<unsigned long long>(seed),
-              ec ? "test_sram" : exe.c_str(), omu::current_test_name().c_str());
-  return seed;
-}
 
 void idle(omu::Dut<Vomu_sram_1rw>& dut) {
   dut->req_i = 0;
@@ -85,7 +73,7 @@ TEST(Sram, ReadDataHoldsWhileIdle) {
 }
 
 TEST(Sram, RandomAgainstArray) {
-  const uint64_t seed = announce_seed(0x5eed0001);
+  const uint64_t seed = omu::tb::seed(0x5eed0001);
   std::mt19937_64 rng(seed);
   omu::Dut<Vomu_sram_1rw> dut;
   idle(dut);

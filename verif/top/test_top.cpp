@@ -14,6 +14,7 @@
 #include <random>
 
 #include "omu/driver/omu_regs.h"
+#include "tb.h"
 #include "top_harness.h"
 
 using omu::Key;
@@ -160,14 +161,12 @@ TEST(Top, IllegalAccessesAnswerSlverrAndChangeNothing) {
 class TopBackpressure : public ::testing::TestWithParam<int> {};
 
 TEST_P(TopBackpressure, ScanUnderRandomAxiTiming) {
-  const uint64_t seed = omu::test_seed(1000 + GetParam());
-  std::printf("[seed] OMU_SEED=%llu verif/top/test_top --gtest_filter='*%s*'\n", (unsigned long long)seed,
-              omu::current_test_name().c_str());
+  const uint64_t seed = omu::tb::seed(1000 + GetParam());
   omu::AxiLiteTiming t;
   t.order = omu::AxiLiteTiming::Order::kRandom;
   t.max_valid_delay = GetParam() % 2 ? 3 : 0;
-  t.bready_pct = GetParam() >= 2 ? 40 : 100;
-  t.rready_pct = GetParam() >= 2 ? 40 : 100;
+  t.b_stall = GetParam() >= 2 ? omu::Gate::percent(60) : omu::Gate::never();
+  t.r_stall = GetParam() >= 2 ? omu::Gate::percent(60) : omu::Gate::never();
   t.timeout_cycles = 10000000;
   TopHarness h(kRows, t, seed);
   std::mt19937_64 rng(seed);

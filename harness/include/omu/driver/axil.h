@@ -9,10 +9,10 @@
 //                             run the same driver code.
 //   omu::VerilatedAxiLite<M>  header-only master that drives the flat s_axil_* ports of any
 //                             verilated top M through an omu::Dut<M>& (omu/sim/dut.h). Per-
-//                             transaction random master-side stalls from a seeded RNG: delay
-//                             of valid, AW/W order (together, AW first, W first, random),
-//                             bready/rready back-pressure; a timeout; protocol checks of the
-//                             slave's responses.
+//                             transaction random master-side stalls from one omu::Dice
+//                             (omu/sim/stimulus.h): delay of valid, AW/W order (together, AW
+//                             first, W first, random), bready/rready back-pressure (omu::Gate);
+//                             a timeout; protocol checks of the slave's responses.
 //
 // This header does not include Verilator: include "omu/sim/dut.h" before instantiating
 // VerilatedAxiLite (the Dut template is only forward-declared here).
@@ -28,9 +28,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
-#include <random>
 #include <stdexcept>
 #include <string>
+
+#include "omu/sim/stimulus.h"
 
 namespace omu {
 
@@ -85,8 +86,8 @@ struct AxiLiteTiming {
   Order order = Order::kTogether;  // how AW and W of a write are presented
   unsigned max_valid_delay = 0;    // idle cycles before the first request valid: 0..N
   unsigned max_lead = 4;           // AwFirst/WFirst: the other one follows 1..max_lead later
-  unsigned bready_pct = 100;       // probability (percent) that bready is high in a cycle
-  unsigned rready_pct = 100;       // same for rready
+  Gate b_stall = Gate::never();    // when the master holds bready low
+  Gate r_stall = Gate::never();    // when the master holds rready low
   uint64_t timeout_cycles = 100000;  // per transaction, from start to response
 
   static const char* order_name(Order o) {
@@ -108,14 +109,18 @@ class VerilatedAxiLite : public AxiLiteBus {
   // addr_bits: width of the slave's s_axil_awaddr/araddr ports (addresses must fit).
   explicit VerilatedAxiLite(Dut<Model>& dut, unsigned addr_bits, AxiLiteTiming timing = {},
                             uint64_t seed = 1)
-      : dut_(dut), timing_(timing), rng_(seed),
+      : dut_(dut), timing_(timing), b_ready_(timing.b_stall), r_ready_(timing.r_stall), dice_(seed),
         addr_mask_(addr_bits >= 32 ? 0xffffffffu : ((1u << addr_bits) - 1)) {
     quiet();
   }
 
-  void set_timing(const AxiLiteTiming& t) { timing_ = t; }
+  void set_timing(const AxiLiteTiming& t) {
+    timing_ = t;
+    b_ready_ = Throttle(t.b_stall);
+    r_ready_ = Throttle(t.r_stall);
+  }
   const AxiLiteTiming& timing() const { return timing_; }
-  void seed(uint64_t s) { rng_.seed(s); }
+  void seed(uint64_t s) { dice_.reseed(s); }
 
   // The tick hook is called once per clock cycle while the bus runs (in read32, write32,
   // step, idle), after the bus has set its inputs for the coming edge and before eval().
@@ -152,7 +157,7 @@ class VerilatedAxiLite : public AxiLiteBus {
     wr_.start = dut_.cycle();
     const unsigned d0 = draw(timing_.max_valid_delay);
     AxiLiteTiming::Order o = timing_.order;
-    if (o == AxiLiteTiming::Order::kRandom) o = static_cast<AxiLiteTiming::Order>(rng_() % 3);
+    if (o == AxiLiteTiming::Order::kRandom) o = static_cast<AxiLiteTiming::Order>(dice_.below(3));
     const unsigned lead = 1 + draw(timing_.max_lead > 0 ? timing_.max_lead - 1 : 0);
     wr_.aw_wait = d0 + (o == AxiLiteTiming::Order::kWFirst ? lead : 0);
     wr_.w_wait = d0 + (o == AxiLiteTiming::Order::kAwFirst ? lead : 0);
@@ -202,17 +207,17 @@ class VerilatedAxiLite : public AxiLiteBus {
     const bool awv = wr_.active && !wr_.aw_done && wr_.aw_wait == 0;
     const bool wv = wr_.active && !wr_.w_done && wr_.w_wait == 0;
     const bool arv = rd_.active && !rd_.ar_done && rd_.ar_wait == 0;
-    const bool bready = pct(timing_.bready_pct);
-    const bool rready = pct(timing_.rready_pct);
+    const bool bready = b_ready_.pass(dice_);
+    const bool rready = r_ready_.pass(dice_);
     drive(m.s_axil_awvalid, awv);
-    drive(m.s_axil_awaddr, (awv ? wr_.addr : static_cast<uint32_t>(rng_())) & addr_mask_);
+    drive(m.s_axil_awaddr, (awv ? wr_.addr : static_cast<uint32_t>(dice_.bits())) & addr_mask_);
     drive(m.s_axil_awprot, 0);
     drive(m.s_axil_wvalid, wv);
-    drive(m.s_axil_wdata, wv ? wr_.data : static_cast<uint32_t>(rng_()));
-    drive(m.s_axil_wstrb, wv ? wr_.strb : (rng_() & 0xF));
+    drive(m.s_axil_wdata, wv ? wr_.data : static_cast<uint32_t>(dice_.bits()));
+    drive(m.s_axil_wstrb, wv ? wr_.strb : (dice_.bits() & 0xF));
     drive(m.s_axil_bready, bready);
     drive(m.s_axil_arvalid, arv);
-    drive(m.s_axil_araddr, (arv ? rd_.addr : static_cast<uint32_t>(rng_())) & addr_mask_);
+    drive(m.s_axil_araddr, (arv ? rd_.addr : static_cast<uint32_t>(dice_.bits())) & addr_mask_);
     drive(m.s_axil_arprot, 0);
     drive(m.s_axil_rready, rready);
     // 2. Other ports.
@@ -315,8 +320,7 @@ class VerilatedAxiLite : public AxiLiteBus {
     port = static_cast<T>(v);
   }
 
-  unsigned draw(unsigned max) { return max == 0 ? 0 : static_cast<unsigned>(rng_() % (max + 1)); }
-  bool pct(unsigned p) { return p >= 100 || (rng_() % 100) < p; }
+  unsigned draw(unsigned max) { return max == 0 ? 0 : static_cast<unsigned>(dice_.below(max + 1)); }
 
   void check_addr(uint32_t addr) const {
     if ((addr & ~addr_mask_) != 0)
@@ -353,7 +357,8 @@ class VerilatedAxiLite : public AxiLiteBus {
 
   Dut<Model>& dut_;
   AxiLiteTiming timing_;
-  std::mt19937_64 rng_;
+  Throttle b_ready_, r_ready_;
+  Dice dice_;
   uint32_t addr_mask_;
   Hook hook_;
   Write wr_;
