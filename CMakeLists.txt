@@ -50,14 +50,30 @@ foreach(_line IN LISTS _omu_f)
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/omu.f)
 
-# omu_verilate(<target> TOP <module> [PREFIX <Vname>] [ARGS <verilator args>...])
+# omu_verilate(<target> TOP <module> [PREFIX <Vname>] [PARAMS <Name>=<Value>...]
+#              [ARGS <verilator args>...])
 # Verilates <module> from the file list into <target>, with assertions and FST tracing
 # (--trace-structs: the fields of node words and keys are separate signals in GTKWave).
+# Each PARAMS entry is written once for both sides: -G<Name>=<Value> for Verilator, the
+# definition OMU_PARAM_<NAME>=<Value> (name upper-cased) for the target's C++ sources, and the
+# target property OMU_PARAM_<NAME> for other targets that need the value.
 function(omu_verilate target)
-  cmake_parse_arguments(OV "" "TOP;PREFIX" "ARGS" ${ARGN})
+  cmake_parse_arguments(OV "" "TOP;PREFIX" "PARAMS;ARGS" ${ARGN})
   if(NOT OV_PREFIX)
     set(OV_PREFIX V${OV_TOP})
   endif()
+  set(_gargs "")
+  foreach(_p IN LISTS OV_PARAMS)
+    if(NOT _p MATCHES "^([A-Za-z][A-Za-z0-9_]*)=(.+)$")
+      message(FATAL_ERROR "omu_verilate(${target}): PARAMS entry \"${_p}\" is not Name=Value")
+    endif()
+    set(_name ${CMAKE_MATCH_1})
+    set(_value ${CMAKE_MATCH_2})
+    string(TOUPPER ${_name} _upper)
+    list(APPEND _gargs -G${_name}=${_value})
+    target_compile_definitions(${target} PRIVATE OMU_PARAM_${_upper}=${_value})
+    set_property(TARGET ${target} PROPERTY OMU_PARAM_${_upper} ${_value})
+  endforeach()
   verilate(${target}
     TOP_MODULE ${OV_TOP}
     PREFIX ${OV_PREFIX}
@@ -66,7 +82,7 @@ function(omu_verilate target)
     TRACE_FST
     THREADS ${VL_THREADS}
     DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${target}_vl
-    VERILATOR_ARGS --assert -Wall --x-assign unique --x-initial unique --trace-structs ${OV_ARGS})
+    VERILATOR_ARGS --assert -Wall --x-assign unique --x-initial unique --trace-structs ${_gargs} ${OV_ARGS})
 endfunction()
 
 # ---------------------------------------------------------------------------------------------
@@ -80,13 +96,15 @@ add_subdirectory(harness)
 enable_testing()
 include(GoogleTest)
 
-# omu_add_tb(<name> TOP <module> SOURCES <cpp...> [ARGS <verilator args>] [LIBS <libs>])
-# One verilated model per test executable (each carries its own Verilator runtime).
+# omu_add_tb(<name> TOP <module> SOURCES <cpp...> [PARAMS <Name>=<Value>...]
+#            [ARGS <verilator args>] [LIBS <libs>] [TIMEOUT <s>])
+# One verilated model per test executable (each carries its own Verilator runtime). PARAMS: as
+# omu_verilate (the testbench reads OMU_PARAM_<NAME>).
 function(omu_add_tb name)
-  cmake_parse_arguments(TB "" "TOP;TIMEOUT" "SOURCES;ARGS;LIBS" ${ARGN})
+  cmake_parse_arguments(TB "" "TOP;TIMEOUT" "SOURCES;PARAMS;ARGS;LIBS" ${ARGN})
   add_executable(${name} ${TB_SOURCES})
   target_link_libraries(${name} PRIVATE omu_tb omu_sim GTest::gtest GTest::gtest_main ${TB_LIBS})
-  omu_verilate(${name} TOP ${TB_TOP} PREFIX V${TB_TOP} ARGS ${TB_ARGS})
+  omu_verilate(${name} TOP ${TB_TOP} PREFIX V${TB_TOP} PARAMS ${TB_PARAMS} ARGS ${TB_ARGS})
   if(NOT TB_TIMEOUT)
     set(TB_TIMEOUT 600)
   endif()

@@ -42,9 +42,8 @@ target_link_libraries(omu_session PUBLIC omu_driver omu_ref omu_model fmt::fmt)
 set(OMU_SIM_ROWS 16384 CACHE STRING "Rows per bank of the omu_top that omu-sim simulates (-GRows)")
 add_executable(omu-sim tools/omu_sim.cpp)
 target_link_libraries(omu-sim PRIVATE omu_sim omu_session omu_readers omu_driver omu_ref omu_model)
-omu_verilate(omu-sim TOP omu_top PREFIX Vomu_top ARGS -GRows=${OMU_SIM_ROWS})
-target_compile_definitions(omu-sim PRIVATE OMU_SIM_ROWS=${OMU_SIM_ROWS}
-  OMU_SIM_DEFAULT_INPUT="${CMAKE_SOURCE_DIR}/data/scan.dat.bz2")
+omu_verilate(omu-sim TOP omu_top PREFIX Vomu_top PARAMS Rows=${OMU_SIM_ROWS})
+target_compile_definitions(omu-sim PRIVATE OMU_SIM_DEFAULT_INPUT="${CMAKE_SOURCE_DIR}/data/scan.dat.bz2")
 set_target_properties(omu-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # omu-scangen: the virtual range sensor of the benchmarks (issue 6; docs/performance.md).

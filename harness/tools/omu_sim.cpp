@@ -29,8 +29,8 @@
 #include "omu/check/sim_report.h"
 #include "omu/sim/sim_session.h"
 
-#ifndef OMU_SIM_ROWS
-#error "OMU_SIM_ROWS (the -GRows value omu_top was verilated with) must be defined"
+#ifndef OMU_PARAM_ROWS
+#error "OMU_PARAM_ROWS (the Rows omu_top was verilated with, omu_verilate PARAMS) must be defined"
 #endif
 #ifndef OMU_SIM_DEFAULT_INPUT
 #error "OMU_SIM_DEFAULT_INPUT (path of the embedded data/scan.dat.bz2) must be defined"
@@ -38,7 +38,7 @@
 
 namespace {
 
-constexpr unsigned kBuiltRows = OMU_SIM_ROWS;
+constexpr unsigned kBuiltRows = OMU_PARAM_ROWS;
 constexpr int kExitOk = 0, kExitMismatch = 1, kExitUsage = 2;
 
 const char* kUsage =

@@ -4,7 +4,7 @@
 # omu_core: scheduler + queues + 8 PEs against CoreModel and OctoMap.
 omu_add_tb(test_core TOP omu_core
   SOURCES test_core.cpp
-  ARGS -GRows=4096
+  PARAMS Rows=4096
   LIBS omu_model omu_ref)
-target_compile_definitions(test_core PRIVATE OMU_CORE_ROWS=4096 OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
+target_compile_definitions(test_core PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
 target_include_directories(test_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/verif/pe)

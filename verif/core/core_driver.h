@@ -166,7 +166,7 @@ class CoreDriver {
   static unsigned row_cnt_w() {
     // $clog2(Rows + 1), matching the RTL
     unsigned w = 0;
-    while ((1u << w) < OMU_CORE_ROWS + 1) ++w;
+    while ((1u << w) < OMU_PARAM_ROWS + 1) ++w;
     return w;
   }
   void drive_sink() { dut_->rsp_ready_i = sink_.hold(dice_) ? 0 : 1; }

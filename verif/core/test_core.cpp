@@ -20,7 +20,7 @@ using Core = omu::tb::CoreDriver<Vomu_core>;
 
 namespace {
 
-constexpr unsigned kRows = OMU_CORE_ROWS;
+constexpr unsigned kRows = OMU_PARAM_ROWS;
 
 Key near_centre(std::mt19937_64& rng, unsigned spread) {
   auto c = [&] { return static_cast<uint16_t>(32768 - spread / 2 + rng() % spread); };

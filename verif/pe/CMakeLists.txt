@@ -5,20 +5,18 @@
 # octant of the real scans in ray semantics).
 omu_add_tb(test_pe TOP omu_pe
   SOURCES test_pe.cpp test_pe_octomap.cpp
-  ARGS -GRows=16384
+  PARAMS Rows=16384
   LIBS omu_model omu_ref)
-target_compile_definitions(test_pe PRIVATE OMU_PE_ROWS=16384 OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
+target_compile_definitions(test_pe PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
 target_include_directories(test_pe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The PE with a tiny memory: memory-full behaviour and row reuse.
 omu_add_tb(test_pe_memfull TOP omu_pe
   SOURCES test_pe_memfull.cpp
-  ARGS -GRows=64
+  PARAMS Rows=64
   LIBS omu_model)
-target_compile_definitions(test_pe_memfull PRIVATE OMU_PE_ROWS=64)
 target_include_directories(test_pe_memfull PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # omu_prune_stack at a small depth: random push/pop against a std::vector golden model.
 omu_add_tb(test_stack TOP omu_prune_stack SOURCES test_prune_stack.cpp
-  ARGS -GDepth=16 -GWidth=12 TIMEOUT 60)
-target_compile_definitions(test_stack PRIVATE OMU_STACK_DEPTH=16 OMU_STACK_WIDTH=12)
+  PARAMS Depth=16 Width=12 TIMEOUT 60)

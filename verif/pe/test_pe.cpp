@@ -22,7 +22,7 @@ using Pe = PeDriver<Vomu_pe>;
 
 namespace {
 
-constexpr unsigned kRows = OMU_PE_ROWS;
+constexpr unsigned kRows = OMU_PARAM_ROWS;
 
 // A key in octant 0 near the middle of it.
 Key base_key() { return Key{0x2000, 0x2400, 0x2800}; }

@@ -1,7 +1,7 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// omu_pe with a tiny memory (OMU_PE_ROWS rows per bank): memory-full refusal, the sticky
+// omu_pe with a tiny memory (OMU_PARAM_ROWS rows per bank): memory-full refusal, the sticky
 // overflow flag, consistency of the map after refusals, and row reuse through the prune
 // stack under prune/expand churn.
 #include <gtest/gtest.h>
@@ -19,7 +19,7 @@ using Pe = PeDriver<Vomu_pe>;
 
 namespace {
 
-constexpr unsigned kRows = OMU_PE_ROWS;
+constexpr unsigned kRows = OMU_PARAM_ROWS;
 
 Key key_at(unsigned i) {
   // Paths that share only the PE root: differ at depth 1.

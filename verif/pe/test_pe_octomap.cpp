@@ -29,7 +29,7 @@ using Pe = PeDriver<Vomu_pe>;
 
 namespace {
 
-constexpr unsigned kRows = OMU_PE_ROWS;
+constexpr unsigned kRows = OMU_PARAM_ROWS;
 constexpr double kRes = 0.2;
 
 uint64_t pack(const Key& k) { return uint64_t(k.x) | uint64_t(k.y) << 16 | uint64_t(k.z) << 32; }

@@ -19,14 +19,14 @@
 #include "omu/sim/dut.h"
 #include "tb.h"
 
-#ifndef OMU_STACK_DEPTH
-#error "OMU_STACK_DEPTH must match -GDepth (set in CMakeLists.txt)"
+#if !defined(OMU_PARAM_DEPTH) || !defined(OMU_PARAM_WIDTH)
+#error "OMU_PARAM_DEPTH and OMU_PARAM_WIDTH come from omu_add_tb(... PARAMS Depth=.. Width=..)"
 #endif
 
 namespace {
 
-constexpr unsigned kDepth = OMU_STACK_DEPTH;
-constexpr uint32_t kMask = (1u << OMU_STACK_WIDTH) - 1;
+constexpr unsigned kDepth = OMU_PARAM_DEPTH;
+constexpr uint32_t kMask = (1u << OMU_PARAM_WIDTH) - 1;
 using Dut = omu::Dut<Vomu_prune_stack>;
 
 enum class Op { kIdle, kPush, kPop, kPushPop };

@@ -3,13 +3,10 @@
 #
 # Primitive testbenches (rtl/prim/): one verilated model per executable.
 
-
 # omu_fifo at a non-power-of-two depth: scoreboard under source-idle x sink-stall patterns.
 omu_add_tb(test_fifo TOP omu_fifo SOURCES test_fifo.cpp
-  ARGS -GDepth=3 -GWidth=16 TIMEOUT 60)
-target_compile_definitions(test_fifo PRIVATE OMU_FIFO_DEPTH=3 OMU_FIFO_WIDTH=16)
+  PARAMS Depth=3 Width=16 TIMEOUT 60)
 
 # omu_fifo at Depth = 1, the corner where the pointers never move.
 omu_add_tb(test_fifo_d1 TOP omu_fifo SOURCES test_fifo.cpp
-  ARGS -GDepth=1 -GWidth=8 TIMEOUT 60)
-target_compile_definitions(test_fifo_d1 PRIVATE OMU_FIFO_DEPTH=1 OMU_FIFO_WIDTH=8)
+  PARAMS Depth=1 Width=8 TIMEOUT 60)

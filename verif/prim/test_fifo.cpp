@@ -17,25 +17,22 @@
 #include "omu/sim/dut.h"
 #include "tb.h"
 
-#ifndef OMU_FIFO_DEPTH
-#error "OMU_FIFO_DEPTH must match -GDepth (set in CMakeLists.txt)"
-#endif
-#ifndef OMU_FIFO_WIDTH
-#error "OMU_FIFO_WIDTH must match -GWidth (set in CMakeLists.txt)"
+#if !defined(OMU_PARAM_DEPTH) || !defined(OMU_PARAM_WIDTH)
+#error "OMU_PARAM_DEPTH and OMU_PARAM_WIDTH come from omu_add_tb(... PARAMS Depth=.. Width=..)"
 #endif
 
 // Suite names carry the depth: test_fifo and test_fifo_d1 are both under ctest, and
 // discovered test names must be unique there (FifoD3.*, FifoD1.*, MatrixD3/..., ...).
 #define OMU_CAT2(a, b) a##b
 #define OMU_CAT(a, b) OMU_CAT2(a, b)
-#define FIFO_SUITE OMU_CAT(FifoD, OMU_FIFO_DEPTH)
-#define FIFO_PATTERNS OMU_CAT(FifoPatternsD, OMU_FIFO_DEPTH)
-#define FIFO_MATRIX OMU_CAT(MatrixD, OMU_FIFO_DEPTH)
+#define FIFO_SUITE OMU_CAT(FifoD, OMU_PARAM_DEPTH)
+#define FIFO_PATTERNS OMU_CAT(FifoPatternsD, OMU_PARAM_DEPTH)
+#define FIFO_MATRIX OMU_CAT(MatrixD, OMU_PARAM_DEPTH)
 
 namespace {
 
-constexpr unsigned kDepth = OMU_FIFO_DEPTH;
-constexpr uint32_t kMask = (OMU_FIFO_WIDTH >= 32) ? 0xffffffffu : ((1u << OMU_FIFO_WIDTH) - 1);
+constexpr unsigned kDepth = OMU_PARAM_DEPTH;
+constexpr uint32_t kMask = (OMU_PARAM_WIDTH >= 32) ? 0xffffffffu : ((1u << OMU_PARAM_WIDTH) - 1);
 using Dut = omu::Dut<Vomu_fifo>;
 
 // The activity of one side, crossed in the matrix: when the source holds back a new word,

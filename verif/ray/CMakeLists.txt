@@ -24,8 +24,7 @@ target_compile_definitions(test_ray_caster PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE
 # The same testbench on another parameter set: FracW 16, ties to the higher axis.
 omu_add_tb(test_ray_caster_f16 TOP omu_ray_caster
   SOURCES test_ray_caster.cpp
-  ARGS -GFracW=16 -GTieRule=0
+  PARAMS FracW=16 TieRule=0
   LIBS omu_model omu_ref)
 target_include_directories(test_ray_caster_f16 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_ray_caster_f16 PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data"
-  OMU_RAY_FRACW=16 OMU_RAY_TIE=0)
+target_compile_definitions(test_ray_caster_f16 PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")

@@ -8,7 +8,7 @@
 // scan, and the throughput (cycles per voxel) and per-point cost.
 // Replay a random test with the OMU_SEED printed in its output; OMU_TRACE=1 writes an FST.
 // Built twice (verif/ray/CMakeLists.txt): the default parameters, and FracW = 16 with the
-// higher-axis tie rule (OMU_RAY_FRACW, OMU_RAY_TIE).
+// higher-axis tie rule (PARAMS FracW=16 TieRule=0: OMU_PARAM_FRACW, OMU_PARAM_TIERULE).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,14 +25,16 @@
 #include "ray_driver.h"
 #include "ray_gen.h"
 
-#ifndef OMU_RAY_FRACW
-#define OMU_RAY_FRACW 20
+// Without PARAMS the model is verilated with the RTL's defaults: FracW 20, TieRule 1.
+#ifndef OMU_PARAM_FRACW
+#define OMU_PARAM_FRACW 20
+static_assert(omu::kRayFracW == 20, "the RTL's default FracW");
 #endif
-#ifndef OMU_RAY_TIE
-#define OMU_RAY_TIE 1
+#ifndef OMU_PARAM_TIERULE
+#define OMU_PARAM_TIERULE 1
 #endif
 // Distinct test names for the second parameter set (ctest lists both executables).
-#if OMU_RAY_FRACW != 20 || OMU_RAY_TIE != 1
+#if OMU_PARAM_FRACW != 20 || OMU_PARAM_TIERULE != 1
 #define RayCasterTest RayCasterAltParamsTest
 #define RayMatrix RayMatrixAltParams
 #define Handshake HandshakeAltParams
@@ -48,8 +50,8 @@ namespace rt = omu::raytest;
 
 namespace {
 
-constexpr unsigned kFracW = OMU_RAY_FRACW;
-constexpr omu::TieRule kTie = static_cast<omu::TieRule>(OMU_RAY_TIE);
+constexpr unsigned kFracW = OMU_PARAM_FRACW;
+constexpr omu::TieRule kTie = static_cast<omu::TieRule>(OMU_PARAM_TIERULE);
 
 RayConfig make_cfg(float scale, const float o[3], float max_range) {
   RayConfig c;

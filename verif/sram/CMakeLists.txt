@@ -5,4 +5,4 @@
 
 # omu_sram_1rw: random reads/writes against a C++ array, registered-read timing.
 omu_add_tb(test_sram TOP omu_sram_1rw SOURCES test_sram.cpp
-  ARGS -GDepth=64 -GWidth=64 TIMEOUT 60)
+  PARAMS Depth=64 Width=64 TIMEOUT 60)

@@ -1,7 +1,8 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// omu_sram_1rw (Depth 64, Width 64): random reads and writes against a C++ array.
+// omu_sram_1rw (Depth and Width from PARAMS in CMakeLists.txt): random reads and writes against a
+// C++ array.
 // Checks the registered read (data the cycle after the read), that the read data holds
 // through idle cycles, and that it is never relied on after a write (the wrapper's contract).
 #include <gtest/gtest.h>
@@ -17,7 +18,8 @@
 
 namespace {
 
-constexpr unsigned kDepth = 64;  // keep in sync with ARGS in CMakeLists.txt
+constexpr unsigned kDepth = OMU_PARAM_DEPTH;
+static_assert(OMU_PARAM_WIDTH == 64, "the reference array and the random data are 64-bit words");
 
 void idle(omu::Dut<Vomu_sram_1rw>& dut) {
   dut->req_i = 0;

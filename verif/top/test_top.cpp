@@ -22,7 +22,7 @@ using omu::tb::TopHarness;
 
 namespace {
 
-constexpr unsigned kRows = OMU_TOP_ROWS;
+constexpr unsigned kRows = OMU_PARAM_ROWS;
 
 omu::ref::Scan load_first_scan(const std::string& path, size_t max_points = 0) {
   auto scans = omu::ref::load_scans(path, 1);
