@@ -98,12 +98,13 @@ include(GoogleTest)
 
 # omu_add_tb(<name> TOP <module> SOURCES <cpp...> [PARAMS <Name>=<Value>...]
 #            [ARGS <verilator args>] [LIBS <libs>] [TIMEOUT <s>])
-# One verilated model per test executable (each carries its own Verilator runtime). PARAMS: as
-# omu_verilate (the testbench reads OMU_PARAM_<NAME>).
+# One verilated model per test executable (each carries its own Verilator runtime); omu_tb
+# (verif/common) gives main() and the shared testbench helpers. PARAMS: as omu_verilate (the
+# testbench reads OMU_PARAM_<NAME>).
 function(omu_add_tb name)
   cmake_parse_arguments(TB "" "TOP;TIMEOUT" "SOURCES;PARAMS;ARGS;LIBS" ${ARGN})
   add_executable(${name} ${TB_SOURCES})
-  target_link_libraries(${name} PRIVATE omu_tb omu_sim GTest::gtest GTest::gtest_main ${TB_LIBS})
+  target_link_libraries(${name} PRIVATE omu_tb ${TB_LIBS})
   omu_verilate(${name} TOP ${TB_TOP} PREFIX V${TB_TOP} PARAMS ${TB_PARAMS} ARGS ${TB_ARGS})
   if(NOT TB_TIMEOUT)
     set(TB_TIMEOUT 600)

@@ -11,7 +11,7 @@
 #include <system_error>
 #include <utility>
 
-#include "omu/sim/dut.h"
+#include "omu/sim/run.h"
 
 namespace omu::tb {
 
@@ -29,7 +29,7 @@ std::string replay(uint64_t seed) {
 }
 
 uint64_t seed(uint64_t fallback) {
-  const uint64_t s = omu::test_seed(fallback);
+  const uint64_t s = omu::seed_from_env(fallback);
   static std::set<std::pair<std::string, uint64_t>> printed;
   if (printed.emplace(current_test_name(), s).second)
     std::printf("[seed] %llu  replay: %s\n", static_cast<unsigned long long>(s), replay(s).c_str());

@@ -4,7 +4,9 @@
 // omu_tb: what the GoogleTest testbenches share.
 //   - the stimulus types (omu/sim/stimulus.h): Dice, Gate, Throttle, Pattern and the presets
 //     in omu::patterns, here under omu::tb too;
-//   - seed(): the seed a randomized test uses, printed with the command that replays it.
+//   - seed(): the seed a randomized test uses, printed with the command that replays it;
+//   - main() (main.cpp): GoogleTest's, and at every test start the run name a Dut takes by
+//     default (omu::run_defaults(), its trace file) becomes the test's name.
 #pragma once
 
 #include <cstdint>

@@ -5,7 +5,7 @@
 # soft-float vs the host FPU, keys vs coordToKeyChecked, max range vs OctoMap's float code,
 # millions of random rays by category and every ray of the real scans.
 add_executable(test_ray_vs_octomap test_ray_vs_octomap.cpp test_ray_model.cpp)
-target_link_libraries(test_ray_vs_octomap PRIVATE omu_model omu_ref omu_tb GTest::gtest GTest::gtest_main)
+target_link_libraries(test_ray_vs_octomap PRIVATE omu_model omu_ref omu_tb)
 target_include_directories(test_ray_vs_octomap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_ray_vs_octomap PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
 gtest_discover_tests(test_ray_vs_octomap

@@ -4,7 +4,8 @@
 // omu::Dut<Model>: the one simulation harness every OMU testbench uses.
 //
 // It owns the Verilator context and model, drives clk_i/rst_ni, optionally writes an FST
-// trace named after the test (env OMU_TRACE=1, or trace=true), counts cycles, and turns
+// trace named after the run (env OMU_TRACE=1, or trace=true; the name defaults to
+// omu::run_defaults().name, which omu_tb sets to the running test's), counts cycles, and turns
 // assertion failures ($error/$fatal under --assert) into a queryable error().
 //
 // Timing convention: a testbench sets inputs, may call eval() to settle combinational
@@ -24,24 +25,18 @@
 #include <string>
 
 #include "omu/sim/events.h"
+#include "omu/sim/run.h"
 
 namespace omu {
-
-// Name of the running GoogleTest test ("Suite.Name"), or "sim" outside GoogleTest.
-std::string current_test_name();
-
-// Seed for randomized tests: OMU_SEED from the environment if set, else `fallback`.
-// Printed by the caller so that a failing run can be replayed with OMU_SEED=<seed>.
-uint64_t test_seed(uint64_t fallback);
 
 template <class Model>
 class Dut {
  public:
-  explicit Dut(std::string name = current_test_name(), bool trace = trace_requested())
+  explicit Dut(std::string name = run_defaults().name, bool trace = trace_requested())
       : name_(std::move(name)), ctx_(std::make_unique<VerilatedContext>()) {
     ctx_->fatalOnError(false);  // assertion failures set gotError() instead of abort()
     ctx_->randReset(2);         // randomise uninitialised state (reset bugs show up)
-    ctx_->randSeed(static_cast<int>(test_seed(1) & 0x7fffffff));
+    ctx_->randSeed(static_cast<int>(run_defaults().rand_seed & 0x7fffffff));
     ctx_->traceEverOn(true);    // so that start_trace() works at any time
     model_ = std::make_unique<Model>(ctx_.get(), "TOP");
     if (trace) open_trace();

@@ -6,8 +6,9 @@
 // on the model's keys) applying every command too. omu-sim and the system tests are built on
 // it; the checks themselves are omu/check/sim_check.h (no Verilator, no GoogleTest).
 //
-// Include after the verilated model's header (e.g. "Vomu_top.h"). dut() gives the
-// simulation itself (traces, per-cycle work via bus().set_tick_hook()).
+// Include after the verilated model's header (e.g. "Vomu_top.h"); link omu_vsim, omu_check
+// and omu_driver. dut() gives the simulation itself (traces, per-cycle work via
+// bus().set_tick_hook()).
 #pragma once
 
 #include <array>
@@ -30,7 +31,7 @@ class SimSession {
   // rows: the Rows parameter the model was verilated with (the Mirror's memory size). The
   // model is reset, the Driver checks the ID and the map is configured with cfg.
   SimSession(unsigned rows, const MapConfig& cfg = {}, AxiLiteTiming timing = {}, uint64_t seed = 1,
-             std::string name = current_test_name())
+             std::string name = run_defaults().name)
       : dut_(std::move(name)), bus_(dut_, kAddrBits, timing, seed), mirror_(rows, cfg) {
     dut_.reset();
     drv_ = std::make_unique<Driver>(bus_);
