@@ -26,6 +26,8 @@ find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT})
 find_package(octomap REQUIRED)
 find_package(GTest REQUIRED)
 find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 # Verilated models run single-threaded: --threads 2 is far slower on 2 cores.

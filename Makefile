@@ -19,7 +19,8 @@ CTEST_ARGS ?=
 # Debian 12 packages. Keep in sync with docs/ (README "Set up").
 DEB_PKGS := build-essential cmake ccache python3 bzip2 \
             verilator yosys gtkwave \
-            liboctomap-dev octomap-tools libpcl-dev libfmt-dev libgtest-dev
+            liboctomap-dev octomap-tools libpcl-dev libfmt-dev libgtest-dev \
+            nlohmann-json3-dev libcli11-dev
 
 # Top modules linted on their own, in file-list order.
 TOPS := omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu_core omu_top

@@ -39,13 +39,13 @@ target_link_libraries(omu_io PUBLIC omu_driver omu_ref fmt::fmt PRIVATE pcl_comm
 # the report of omu-sim; no Verilator.
 add_library(omu_check STATIC src/check/sim_check.cpp src/check/sim_report.cpp)
 target_include_directories(omu_check PUBLIC include)
-target_link_libraries(omu_check PUBLIC omu_driver omu_ref omu_model fmt::fmt)
+target_link_libraries(omu_check PUBLIC omu_driver omu_ref omu_model fmt::fmt PRIVATE nlohmann_json::nlohmann_json)
 
 # omu-sim: the verilated omu_top with OMU_SIM_ROWS rows per bank (a compile-time parameter:
 # scan.dat at 0.2 m needs 8,384 rows in its busiest PE).
 set(OMU_SIM_ROWS 16384 CACHE STRING "Rows per bank of the omu_top that omu-sim simulates (-GRows)")
 add_executable(omu-sim tools/omu_sim.cpp)
-target_link_libraries(omu-sim PRIVATE omu_vsim omu_check omu_io omu_driver omu_ref omu_model)
+target_link_libraries(omu-sim PRIVATE omu_vsim omu_check omu_io omu_driver omu_ref omu_model CLI11::CLI11)
 omu_verilate(omu-sim TOP omu_top PREFIX Vomu_top PARAMS Rows=${OMU_SIM_ROWS})
 target_compile_definitions(omu-sim PRIVATE OMU_SIM_DEFAULT_INPUT="${CMAKE_SOURCE_DIR}/data/scan.dat.bz2")
 set_target_properties(omu-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

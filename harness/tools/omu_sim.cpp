@@ -4,6 +4,7 @@
 // omu-sim: streams point clouds (or direct voxel updates) through the verilated OMU (omu_top,
 // driven only through omu::Driver over AXI4-Lite), checks the map against OctoMap, exports it
 // and reports cycles. Usage: omu-sim --help; docs/user-guide.md.
+#include <CLI/CLI.hpp>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -41,41 +42,12 @@ namespace {
 constexpr unsigned kBuiltRows = OMU_PARAM_ROWS;
 constexpr int kExitOk = 0, kExitMismatch = 1, kExitUsage = 2;
 
+// The synopsis printed with a usage error (--help is generated from the flags, add_flags()).
 const char* kUsage =
     "usage: omu-sim [INPUT] [--res 0.2] [--max-range M] [--mode ray] [--pes 8] [--rows N]\n"
     "               [--check none|final|scan] [--bt OUT.bt] [--ot OUT.ot] [--json REPORT.json]\n"
     "               [--updates FILE] [--trace OUT.fst [--trace-cycles A:B | --trace-at EVENT[@PE]]\n"
     "               [--trace-span N]] [--clock-ghz 1.0] [--scans A:B] [-q]\n";
-
-const char* kHelp =
-    "\n"
-    "Streams a point cloud through the verilated OMU accelerator (omu_top, driven through the host\n"
-    "driver over AXI4-Lite), checks the map against OctoMap and reports simulated cycles.\n"
-    "\n"
-    "INPUT            .graph (OctoMap ScanGraph), .pcd, .ply (one scan), .txt/.list (lines\n"
-    "                 'path x y z qw qx qy qz'), .dat/.dat.bz2 (OctoMap scan.dat text).\n"
-    "                 Default: the embedded OctoMap scan.dat (" OMU_SIM_DEFAULT_INPUT ").\n"
-    "--res R          voxel size in m (1/R must be exact in float32: 0.2, 0.1, 0.05 ...). Default 0.2.\n"
-    "--max-range M    sensor range in m: longer rays are truncated and mark no hit. Default: none.\n"
-    "--mode ray       update semantics: ray (OctoMap insertRay per point). Only ray is implemented.\n"
-    "--pes 8          processing elements; the RTL has 8.\n"
-    "--rows N         rows per bank; must equal the built value (rebuild: cmake -DOMU_SIM_ROWS=N).\n"
-    "--check C        none | final (default: compare with OctoMap at the end) | scan (after each scan).\n"
-    "--bt OUT.bt      write the accelerator's map as OctoMap .bt (max-likelihood).\n"
-    "--ot OUT.ot      write the accelerator's map as OctoMap .ot (exact log-odds).\n"
-    "--json FILE      write the report as JSON.\n"
-    "--updates FILE   direct voxel updates, one 'kx ky kz hit|miss' per line, instead of INPUT.\n"
-    "--trace OUT.fst  write an FST waveform of a window of cycles (GTKWave: verif/waves/*.gtkw).\n"
-    "--trace-cycles A:B  the window: cycles A..B-1 (rising edges since reset). Default 0:20000.\n"
-    "--trace-at EVENT[@PE]  the window around the first prune, expand, create or refuse (of PE 0-7 if\n"
-    "                 given): a first pass finds its cycle, the run itself traces it.\n"
-    "--trace-span N   cycles before and after the --trace-at event. Default 200.\n"
-    "--clock-ghz F    clock for the time and frame-rate figures. Default 1.0.\n"
-    "--scans A:B      only scans A..B-1 (0-based; 'A:', ':B' and 'A' work too).\n"
-    "-q               no progress display.\n"
-    "\n"
-    "Exit status: 0 success, 1 mismatch against OctoMap / refused updates / hardware error,\n"
-    "2 bad usage or bad input.\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -107,109 +79,129 @@ struct Options {
   uint64_t trace_span = 200;
 };
 
+// The flags as given, before check_values() turns them into Options.
+struct Flags {
+  CLI::Option* input_opt = nullptr;
+  unsigned long rows = 0;
+  std::string trace_cycles;
+  CLI::Option* rows_opt = nullptr;
+  CLI::Option* trace_cycles_opt = nullptr;
+};
+
+// Numbers must be finite (CLI11 reads "inf" and "nan" as doubles).
+const CLI::Validator kFinite(
+    [](std::string& v) {
+      double d = 0;
+      return CLI::detail::lexical_cast(v, d) && std::isfinite(d) ? std::string() : "expects a finite number, got \"" + v + "\"";
+    },
+    "", "FINITE");
+
+// Counts are decimal digits (CLI11 would wrap "-5" into an unsigned 64-bit value).
+const CLI::Validator kCount(
+    [](std::string& v) {
+      return !v.empty() && v.size() <= 18 && v.find_first_not_of("0123456789") == std::string::npos
+                 ? std::string()
+                 : "expects a non-negative integer, got \"" + v + "\"";
+    },
+    "", "COUNT");
+
+// The flags; CLI11 generates --help from them, reads --flag value and --flag=value, and names
+// the flag in its errors.
+void add_flags(CLI::App& app, Options& o, Flags& f) {
+  app.description(
+      "Streams a point cloud through the verilated OMU accelerator (omu_top, driven through the host\n"
+      "driver over AXI4-Lite), checks the map against OctoMap and reports simulated cycles.");
+  app.footer("Exit status: 0 success, 1 mismatch against OctoMap / refused updates / hardware error,\n"
+             "2 bad usage or bad input.");
+  app.get_formatter()->column_width(24);
+  f.input_opt = app.add_option("INPUT", o.input,
+                               ".graph (OctoMap ScanGraph), .pcd, .ply (one scan), .txt/.list\n"
+                               "(lines 'path x y z qw qx qy qz'), .dat/.dat.bz2 (OctoMap scan.dat\n"
+                               "text). Default: the embedded OctoMap scan.dat\n"
+                               "(" OMU_SIM_DEFAULT_INPUT ").")
+                    ->type_name("FILE");
+  app.add_option("--res", o.res, "voxel size in m (1/R must be exact in float32: 0.2, 0.1,\n0.05 ...).")
+      ->type_name("R")->check(kFinite)->capture_default_str();
+  app.add_option("--max-range", o.max_range,
+                 "sensor range in m: longer rays are truncated and mark no hit.\nDefault: none.")
+      ->type_name("M")->check(kFinite);
+  app.add_option("--mode", o.mode, "update semantics: ray (OctoMap insertRay per point). Only ray\nis implemented.")
+      ->type_name("MODE")->capture_default_str();
+  app.add_option("--pes", o.pes, "processing elements; the RTL has 8.")
+      ->type_name("N")->check(kCount)->capture_default_str();
+  f.rows_opt = app.add_option("--rows", f.rows,
+                              "rows per bank; must equal the built value (rebuild:\ncmake -DOMU_SIM_ROWS=N).")
+                   ->type_name("N")->check(kCount);
+  app.add_option("--check", o.check,
+                 "none | final (compare with OctoMap at the end) | scan (after\neach scan).")
+      ->type_name("C")->capture_default_str();
+  app.add_option("--bt", o.bt, "write the accelerator's map as OctoMap .bt (max-likelihood).")->type_name("OUT.bt");
+  app.add_option("--ot", o.ot, "write the accelerator's map as OctoMap .ot (exact log-odds).")->type_name("OUT.ot");
+  app.add_option("--json", o.json, "write the report as JSON.")->type_name("FILE");
+  app.add_option("--updates", o.updates, "direct voxel updates, one 'kx ky kz hit|miss' per line,\ninstead of INPUT.")
+      ->type_name("FILE");
+  app.add_option("--trace", o.trace, "write an FST waveform of a window of cycles (GTKWave:\nverif/waves/*.gtkw).")
+      ->type_name("OUT.fst");
+  f.trace_cycles_opt = app.add_option("--trace-cycles", f.trace_cycles,
+                                      "the window: cycles A..B-1 (rising edges since reset).\nDefault 0:20000.")
+                           ->type_name("A:B");
+  app.add_option("--trace-at", o.trace_at,
+                 "the window around the first prune, expand, create or refuse (of\n"
+                 "PE 0-7 if given): a first pass finds its cycle, the run itself\ntraces it.")
+      ->type_name("EVENT[@PE]");
+  app.add_option("--trace-span", o.trace_span, "cycles before and after the --trace-at event.")
+      ->type_name("N")->check(kCount)->capture_default_str();
+  app.add_option("--clock-ghz", o.clock_ghz, "clock for the time and frame-rate figures.")
+      ->type_name("F")->check(kFinite)->capture_default_str();
+  app.add_option("--scans", o.scans_text, "only scans A..B-1 (0-based; 'A:', ':B' and 'A' work too).")
+      ->type_name("A:B");
+  app.add_flag("-q,--quiet", o.quiet, "no progress display.");
+}
+
 // "A:B" -> [A, B), both required, A < B.
-void parse_cycle_window(const std::string& v, uint64_t* a, uint64_t* b);
-
-double parse_number(const std::string& flag, const std::string& v) {
-  char* end = nullptr;
-  errno = 0;
-  const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || !end || *end != '\0' || errno == ERANGE || !std::isfinite(d))
-    throw UsageError(fmt::format("{} expects a number, got \"{}\"", flag, v));
-  return d;
+void parse_cycle_window(const std::string& v, uint64_t* a, uint64_t* b) {
+  const size_t c = v.find(':');
+  auto num = [&](const std::string& t) {
+    if (t.empty() || t.size() > 15 || t.find_first_not_of("0123456789") != std::string::npos)
+      throw UsageError(fmt::format("--trace-cycles \"{}\": expected A:B (cycle numbers)", v));
+    return std::stoull(t);
+  };
+  if (c == std::string::npos) throw UsageError(fmt::format("--trace-cycles \"{}\": expected A:B (cycle numbers)", v));
+  *a = num(v.substr(0, c));
+  *b = num(v.substr(c + 1));
+  if (*a >= *b) throw UsageError(fmt::format("--trace-cycles \"{}\": the window A:B needs A < B", v));
 }
 
-unsigned long parse_count(const std::string& flag, const std::string& v) {
-  if (v.empty() || v.size() > 9 || v.find_first_not_of("0123456789") != std::string::npos)
-    throw UsageError(fmt::format("{} expects a positive integer, got \"{}\"", flag, v));
-  return std::strtoul(v.c_str(), nullptr, 10);
-}
-
-Options parse_args(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    std::string val;
-    bool has_val = false;
-    if (a.rfind("--", 0) == 0) {
-      const size_t eq = a.find('=');
-      if (eq != std::string::npos) {
-        val = a.substr(eq + 1);
-        a = a.substr(0, eq);
-        has_val = true;
-      }
-    }
-    auto value = [&]() -> std::string {
-      if (has_val) return val;
-      if (i + 1 >= argc) throw UsageError(fmt::format("{} needs a value", a));
-      return argv[++i];
-    };
-    if (a == "-h" || a == "--help") {
-      std::fputs(kUsage, stdout);
-      std::fputs(kHelp, stdout);
-      std::exit(kExitOk);
-    } else if (a == "-q" || a == "--quiet") {
-      o.quiet = true;
-    } else if (a == "--res") {
-      o.res = parse_number(a, value());
-    } else if (a == "--max-range") {
-      o.max_range = parse_number(a, value());
-    } else if (a == "--mode") {
-      o.mode = value();
-    } else if (a == "--pes") {
-      o.pes = static_cast<unsigned>(parse_count(a, value()));
-    } else if (a == "--rows") {
-      o.rows = parse_count(a, value());
-    } else if (a == "--check") {
-      o.check = value();
-    } else if (a == "--bt") {
-      o.bt = value();
-    } else if (a == "--ot") {
-      o.ot = value();
-    } else if (a == "--json") {
-      o.json = value();
-    } else if (a == "--updates") {
-      o.updates = value();
-    } else if (a == "--trace") {
-      o.trace = value();
-    } else if (a == "--trace-cycles") {
-      parse_cycle_window(value(), &o.trace_first, &o.trace_last);
-      o.trace_cycles_given = true;
-    } else if (a == "--trace-at") {
-      o.trace_at = value();
-      const size_t at = o.trace_at.find('@');
-      const std::string ev = o.trace_at.substr(0, at);
-      const char* names[] = {"prune", "expand", "create", "refuse"};
-      for (int k = 0; k < 4; ++k)
-        if (ev == names[k]) o.trace_event = k;
-      if (o.trace_event < 0)
-        throw UsageError(fmt::format("--trace-at \"{}\": expected prune, expand, create or refuse, optionally @PE", o.trace_at));
-      if (at != std::string::npos) {
-        const std::string pe = o.trace_at.substr(at + 1);
-        if (pe.size() != 1 || pe[0] < '0' || pe[0] > '7')
-          throw UsageError(fmt::format("--trace-at \"{}\": the PE after @ must be 0-7", o.trace_at));
-        o.trace_pe = pe[0] - '0';
-      }
-    } else if (a == "--trace-span") {
-      o.trace_span = parse_count(a, value());
-    } else if (a == "--clock-ghz") {
-      o.clock_ghz = parse_number(a, value());
-    } else if (a == "--scans") {
-      o.scans_text = value();
-      try {
-        o.scans = omu::parse_scan_range(o.scans_text);
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--scans: ") + e.what());
-      }
-    } else if (!a.empty() && a[0] == '-' && a != "-") {
-      throw UsageError(fmt::format("unknown option \"{}\"", argv[i]));
-    } else {
-      if (o.input_given) throw UsageError(fmt::format("more than one INPUT (\"{}\" and \"{}\")", o.input, a));
-      o.input = a;
-      o.input_given = true;
+// The values and their combinations (throws UsageError naming the flag).
+void check_values(Options& o, const Flags& f) {
+  o.input_given = f.input_opt->count() > 0;
+  if (f.rows_opt->count()) o.rows = f.rows;
+  if (f.trace_cycles_opt->count()) {
+    parse_cycle_window(f.trace_cycles, &o.trace_first, &o.trace_last);
+    o.trace_cycles_given = true;
+  }
+  if (!o.trace_at.empty()) {
+    const size_t at = o.trace_at.find('@');
+    const std::string ev = o.trace_at.substr(0, at);
+    const char* names[] = {"prune", "expand", "create", "refuse"};
+    for (int k = 0; k < 4; ++k)
+      if (ev == names[k]) o.trace_event = k;
+    if (o.trace_event < 0)
+      throw UsageError(fmt::format("--trace-at \"{}\": expected prune, expand, create or refuse, optionally @PE", o.trace_at));
+    if (at != std::string::npos) {
+      const std::string pe = o.trace_at.substr(at + 1);
+      if (pe.size() != 1 || pe[0] < '0' || pe[0] > '7')
+        throw UsageError(fmt::format("--trace-at \"{}\": the PE after @ must be 0-7", o.trace_at));
+      o.trace_pe = pe[0] - '0';
     }
   }
-  // Semantics of the values.
+  if (!o.scans_text.empty()) {
+    try {
+      o.scans = omu::parse_scan_range(o.scans_text);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--scans: ") + e.what());
+    }
+  }
   if (o.mode == "scan")
     throw UsageError(
         "--mode scan: scan semantics (OctoMap insertPointCloud: per-scan dedup, occupied wins) is not implemented "
@@ -239,20 +231,6 @@ Options parse_args(int argc, char** argv) {
   if (o.trace.empty() && (o.trace_cycles_given || !o.trace_at.empty()))
     throw UsageError("--trace-cycles and --trace-at choose the window of --trace OUT.fst: give --trace too");
   if (o.trace_cycles_given && !o.trace_at.empty()) throw UsageError("give either --trace-cycles or --trace-at, not both");
-  return o;
-}
-
-void parse_cycle_window(const std::string& v, uint64_t* a, uint64_t* b) {
-  const size_t c = v.find(':');
-  auto num = [&](const std::string& t) {
-    if (t.empty() || t.size() > 15 || t.find_first_not_of("0123456789") != std::string::npos)
-      throw UsageError(fmt::format("--trace-cycles \"{}\": expected A:B (cycle numbers)", v));
-    return std::stoull(t);
-  };
-  if (c == std::string::npos) throw UsageError(fmt::format("--trace-cycles \"{}\": expected A:B (cycle numbers)", v));
-  *a = num(v.substr(0, c));
-  *b = num(v.substr(c + 1));
-  if (*a >= *b) throw UsageError(fmt::format("--trace-cycles \"{}\": the window A:B needs A < B", v));
 }
 
 // Opens each output once before the (long) run, so that a bad path fails at once.
@@ -735,9 +713,15 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
+  Flags f;
+  CLI::App app{"", "omu-sim"};
+  add_flags(app, o, f);
   try {
-    o = parse_args(argc, argv);
-  } catch (const UsageError& e) {
+    app.parse(argc, argv);
+    check_values(o, f);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);  // the help on stdout, status 0
+  } catch (const std::exception& e) {  // CLI::ParseError (CLI11's own exit codes are not used), UsageError
     std::fprintf(stderr, "omu-sim: error: %s\n%s(omu-sim --help for details)\n", e.what(), kUsage);
     return kExitUsage;
   }

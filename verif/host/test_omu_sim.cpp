@@ -6,6 +6,7 @@
 // run end to end with --check final/scan passing; --json has its documented fields; the .ot and
 // .bt it writes equal OctoMap's own map built on the same keys.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -52,15 +53,12 @@ omu::PointScan small_scan(size_t n, std::array<float, 3> origin, uint32_t seed) 
   return s;
 }
 
-// "field": value, as written by format_json (one field per line).
-std::string json_value(const std::string& json, const std::string& field) {
-  const std::string k = "\"" + field + "\": ";
-  const size_t p = json.find(k);
-  if (p == std::string::npos) return "<missing>";
-  const size_t e = json.find('\n', p);
-  std::string v = json.substr(p + k.size(), e - p - k.size());
-  if (!v.empty() && v.back() == ',') v.pop_back();
-  return v;
+// The --json report (an empty object if it does not parse: the expectations then fail).
+nlohmann::json read_json(const std::string& path) {
+  const std::string text = omu::test::read_file(path);
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  EXPECT_FALSE(j.is_discarded()) << path << " is not JSON:\n" << text;
+  return j.is_discarded() ? nlohmann::json::object() : j;
 }
 
 // -------------------------------------------------------------------------------------------
@@ -82,23 +80,30 @@ TEST(OmuSim, BadFlags) {
   write_file(dir.path("u.txt"), "32768 32768 32768 hit\n");
   const std::string u = q(dir.path("u.txt"));
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"--bogus", "unknown option \"--bogus\""},
-      {"--res", "--res needs a value"},
-      {"--res abc", "--res expects a number, got \"abc\""},
+      {"--bogus", "--bogus"},
+      {"--bogus=1", "--bogus"},
+      {"-x", "-x"},
+      {"--res", "--res: 1 required"},
+      {"--json", "--json: 1 required"},
+      {"--res abc", "--res: expects a finite number, got \"abc\""},
+      {"--res=abc", "--res: expects a finite number, got \"abc\""},
+      {"--res inf", "--res: expects a finite number"},
       {"--res 0.3", "not exact in float32"},
       {"--res -1", "must be > 0"},
-      {"--max-range x", "--max-range expects a number"},
+      {"--max-range x", "--max-range: expects a finite number"},
       {"--mode scan", "scan semantics"},
       {"--mode fast", "unknown mode"},
       {"--pes 4", "only --pes 8"},
-      {"--pes x", "--pes expects a positive integer"},
+      {"--pes x", "--pes: expects a non-negative integer, got \"x\""},
+      {"--trace-span -5", "--trace-span: expects a non-negative integer, got \"-5\""},
+      {"--rows=1e3", "--rows: expects a non-negative integer"},
       {"--rows 4096", "built with " + std::to_string(OMU_SIM_ROWS) + " rows per bank"},
       {"--rows 4096", "cmake -DOMU_SIM_ROWS=4096"},
       {"--check sometimes", "expected none, final or scan"},
       {"--scans 5:2", "B must be greater than A"},
       {"--scans x", "bad scan range"},
       {"--clock-ghz 0", "--clock-ghz 0: must be > 0"},
-      {"a.pcd b.pcd", "more than one INPUT"},
+      {"a.pcd b.pcd", "b.pcd"},  // one INPUT
       {"a.pcd --updates " + u, "--updates replaces INPUT"},
       {"--updates " + u + " --scans 0:1", "--scans selects scans of INPUT"},
       {"--trace-at prune --updates " + u, "give --trace too"},
@@ -120,6 +125,23 @@ TEST(OmuSim, BadFlags) {
   // --rows equal to the build is accepted.
   const auto ok = sim(dir, "--rows " + std::to_string(OMU_SIM_ROWS) + " -q --check none --updates " + u);
   EXPECT_EQ(ok.status, 0) << ok.err;
+}
+
+// Every value flag reads --flag value and --flag=value alike.
+TEST(OmuSim, FlagEqualsValue) {
+  TempDir dir;
+  write_file(dir.path("u.txt"), "32768 32768 32768 hit\n32768 32768 32769 miss\n");
+  const std::string js = dir.path("r.json");
+  const auto r = sim(dir, "--updates=" + q(dir.path("u.txt")) + " --rows=" + std::to_string(OMU_SIM_ROWS) +
+                              " --check=final --clock-ghz=0.5 --res=0.2 --pes=8 --mode=ray --json=" + q(js) +
+                              " --quiet");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_TRUE(r.err.empty()) << "--quiet prints no progress: " << r.err;
+  const nlohmann::json j = read_json(js);
+  EXPECT_EQ(j.value("clock_ghz", 0.0), 0.5);
+  EXPECT_EQ(j.value("check", ""), "final");
+  EXPECT_EQ(j.value("direct_updates", 0), 2);
+  EXPECT_EQ(j.value("mismatches", -1), 0);
 }
 
 // -------------------------------------------------------------------------------------------
@@ -233,27 +255,42 @@ TEST(OmuSim, UpdatesEndToEndWithExportAndJson) {
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
 
-  const std::string j = omu::test::read_file(js);
-  for (const char* k : {"scans", "points", "rays", "voxel_updates", "cycles", "cycles_per_update", "nodes", "leaves",
-                        "voxels_compared", "mismatches", "pe_busy", "rows_used", "prunes", "expands", "time_s",
-                        "scans_per_s", "frames_per_s_320x240", "exit_code", "result", "octomap_own_raycast"})
-    EXPECT_NE(json_value(j, k), "<missing>") << k << " in\n" << j;
-  EXPECT_EQ(json_value(j, "voxel_updates"), std::to_string(ups.size()));
-  EXPECT_EQ(json_value(j, "direct_updates"), std::to_string(ups.size()));
-  EXPECT_EQ(json_value(j, "mismatches"), "0");
-  EXPECT_EQ(json_value(j, "exit_code"), "0");
-  EXPECT_NE(json_value(j, "prunes"), "0");
-  EXPECT_NE(json_value(j, "expands"), "0");
-  EXPECT_EQ(json_value(j, "pe_busy").front(), '[');
-  const std::string rows_used = json_value(j, "rows_used");
-  EXPECT_EQ(std::count(rows_used.begin(), rows_used.end(), ','), 7) << rows_used;  // 8 PEs
+  const nlohmann::json j = read_json(js);
+  // The documented fields with their types (docs/user-guide.md, --json): counts are integers.
+  for (const char* k : {"omu_sim_report_version", "pes", "rows", "scans_in_file", "scans", "points", "points_rejected",
+                        "rays", "voxel_updates", "direct_updates", "cycles", "prunes", "expands", "noops", "refused",
+                        "nodes", "leaves", "checks_run", "voxels_compared", "leaves_compared", "mismatches",
+                        "query_mismatches", "structure_mismatches", "value_mismatches", "count_mismatches",
+                        "counter_mismatches", "octomap_nodes", "octomap_leaves", "trace_first_cycle", "trace_end_cycle",
+                        "exit_code"})
+    EXPECT_TRUE(j.contains(k) && j[k].is_number_integer()) << k << " in\n" << j.dump(2);
+  for (const char* k : {"resolution", "clock_ghz", "cycles_per_update", "time_s", "scans_per_s", "frames_per_s_320x240",
+                        "updates_per_s", "wall_s", "sim_wall_s"})
+    EXPECT_TRUE(j.contains(k) && j[k].is_number()) << k << " in\n" << j.dump(2);
+  for (const char* k : {"input", "format", "mode", "check", "scan_range", "hw_errors", "ot", "bt", "trace", "trace_event",
+                        "result"})
+    EXPECT_TRUE(j.contains(k) && j[k].is_string()) << k << " in\n" << j.dump(2);
+  for (const char* k : {"pe_busy", "pe_updates", "pe_noops", "pe_prunes", "pe_expands", "pe_refused", "pe_stall",
+                        "rows_used", "rows_now"})
+    EXPECT_TRUE(j.contains(k) && j[k].is_array() && j[k].size() == 8) << k << " in\n" << j.dump(2);  // 8 PEs
+  EXPECT_TRUE(j.value("max_range", nlohmann::json(0)).is_null());
+  EXPECT_TRUE(j.value("assertion_error", true) == false && j.value("checked", false) == true);
+  ASSERT_TRUE(j.contains("per_scan") && j["per_scan"].is_array() && j["per_scan"].size() == 1);
+  EXPECT_EQ(j["per_scan"][0].value("voxel_updates", 0u), ups.size());
+  EXPECT_TRUE(j.contains("octomap_own_raycast") && j["octomap_own_raycast"].is_null());  // no points: not run
+  EXPECT_EQ(j.value("voxel_updates", 0u), ups.size());
+  EXPECT_EQ(j.value("direct_updates", 0u), ups.size());
+  EXPECT_EQ(j.value("mismatches", -1), 0);
+  EXPECT_EQ(j.value("exit_code", -1), 0);
+  EXPECT_GT(j.value("prunes", 0), 0);
+  EXPECT_GT(j.value("expands", 0), 0);
 
   // OctoMap's own map on the same keys (quantised parameters).
   auto ref = omu::ref::Reference::quantized(0.2, omu::default_params());
   for (const auto& x : ups) ref.apply({x.key, x.hit});
-  EXPECT_EQ(json_value(j, "nodes"), std::to_string(ref.size()));
-  EXPECT_EQ(json_value(j, "leaves"), std::to_string(ref.leaves()));
-  EXPECT_EQ(json_value(j, "voxels_compared"), std::to_string(ref.leaves()));
+  EXPECT_EQ(j.value("nodes", 0u), ref.size());
+  EXPECT_EQ(j.value("leaves", 0u), ref.leaves());
+  EXPECT_EQ(j.value("voxels_compared", 0u), ref.leaves());
   const auto ot_back = omu::read_octree_file(ot);
   EXPECT_EQ(ot_back->size(), ref.size());
   EXPECT_EQ(ot_back->getNumLeafNodes(), ref.leaves());
@@ -287,12 +324,13 @@ TEST(OmuSim, PointCloudWithNanPoints) {
   const std::string js = dir.path("r.json");
   const auto r = sim(dir, q(dir.path("s.pcd")) + " --json " + q(js) + " --max-range 2.4");
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  const std::string j = omu::test::read_file(js);
-  EXPECT_EQ(json_value(j, "points"), "240");
-  EXPECT_EQ(json_value(j, "points_rejected"), "5");  // NaN points pass through and the accelerator rejects them
-  EXPECT_EQ(json_value(j, "rays"), "235");
-  EXPECT_EQ(json_value(j, "mismatches"), "0");
-  EXPECT_EQ(json_value(j, "max_range"), "2.4");
+  const nlohmann::json j = read_json(js);
+  EXPECT_EQ(j.value("points", 0), 240);
+  EXPECT_EQ(j.value("points_rejected", 0), 5);  // NaN points pass through and the accelerator rejects them
+  EXPECT_EQ(j.value("rays", 0), 235);
+  EXPECT_EQ(j.value("mismatches", -1), 0);
+  EXPECT_EQ(j.value("max_range", 0.0), 2.4);
+  EXPECT_TRUE(j.contains("octomap_own_raycast") && j["octomap_own_raycast"].is_object());
   EXPECT_NE(r.out.find("point_nan"), std::string::npos) << r.out;  // ERR flags in the report
   EXPECT_NE(r.out.find("vs OctoMap's own ray casting"), std::string::npos);
   // Not a terminal: plain progress lines on stderr.
@@ -307,16 +345,16 @@ TEST(OmuSim, ListOfPlyScansCheckedAfterEachScan) {
   const std::string js = dir.path("r.json");
   const auto r = sim(dir, q(dir.path("seq.list")) + " --check scan -q --json " + q(js));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  const std::string j = omu::test::read_file(js);
-  EXPECT_EQ(json_value(j, "scans"), "2");
-  EXPECT_EQ(json_value(j, "checks_run"), "2");
-  EXPECT_EQ(json_value(j, "mismatches"), "0");
+  const nlohmann::json j = read_json(js);
+  EXPECT_EQ(j.value("scans", 0), 2);
+  EXPECT_EQ(j.value("checks_run", 0), 2);
+  EXPECT_EQ(j.value("mismatches", -1), 0);
   EXPECT_TRUE(r.err.empty()) << "-q prints no progress: " << r.err;
   // The second scan alone.
   const auto r2 = sim(dir, q(dir.path("seq.list")) + " --scans 1:2 -q --json " + q(js));
   ASSERT_EQ(r2.status, 0) << r2.out << r2.err;
-  EXPECT_EQ(json_value(omu::test::read_file(js), "scans"), "1");
-  EXPECT_EQ(json_value(omu::test::read_file(js), "scan_range"), "\"1:2\"");
+  EXPECT_EQ(read_json(js).value("scans", 0), 1);
+  EXPECT_EQ(read_json(js).value("scan_range", ""), "1:2");
 }
 
 // A PE memory that fills up: random keys in octant 0 need a new path (about 14 rows) each, so a
@@ -336,12 +374,12 @@ TEST(OmuSim, MemoryFullIsAFailure) {
   EXPECT_NE(r.out.find("hw errors        overflow"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("FAIL: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("cmake -DOMU_SIM_ROWS="), std::string::npos) << r.out;
-  const std::string j = omu::test::read_file(js);
-  EXPECT_EQ(json_value(j, "exit_code"), "1");
-  EXPECT_EQ(json_value(j, "mismatches"), "0");
-  EXPECT_NE(json_value(j, "refused"), "0");
-  EXPECT_EQ(json_value(j, "rows_used").substr(0, 1 + std::to_string(OMU_SIM_ROWS).size()),
-            "[" + std::to_string(OMU_SIM_ROWS));
+  const nlohmann::json j = read_json(js);
+  EXPECT_EQ(j.value("exit_code", 0), 1);
+  EXPECT_EQ(j.value("mismatches", -1), 0);
+  EXPECT_GT(j.value("refused", 0), 0);
+  ASSERT_TRUE(j.contains("rows_used") && j["rows_used"].is_array() && !j["rows_used"].empty());
+  EXPECT_EQ(j["rows_used"][0], OMU_SIM_ROWS);
 }
 
 TEST(OmuSim, CheckNone) {
@@ -406,13 +444,13 @@ TEST(OmuSim, TraceAroundTheFirstPruneAndExpand) {
     const auto r = sim(dir, "--updates " + q(dir.path("u.txt")) + " -q --trace " + q(fst) + " --trace-at " + ev +
                                 "@7 --trace-span 30 --json " + q(js));
     ASSERT_EQ(r.status, 0) << r.out << r.err;
-    const std::string j = omu::test::read_file(js);
-    const std::string event = json_value(j, "trace_event");
+    const nlohmann::json j = read_json(js);
+    const std::string event = j.value("trace_event", "");
     EXPECT_NE(event.find("[omu_pe7]"), std::string::npos) << event;
     const uint64_t c = event_cycle(event);
     ASSERT_GT(c, 30u) << event;
-    EXPECT_EQ(json_value(j, "trace_first_cycle"), std::to_string(c - 30));
-    EXPECT_EQ(json_value(j, "trace_end_cycle"), std::to_string(c + 31));
+    EXPECT_EQ(j.value("trace_first_cycle", uint64_t{0}), c - 30);
+    EXPECT_EQ(j.value("trace_end_cycle", uint64_t{0}), c + 31);
     EXPECT_NE(r.out.find("trace            " + fst), std::string::npos) << r.out;
     // The PE's prune / expand strobe is high in exactly one traced cycle: the event's.
     const auto rows = wave_rows(dir, fst, pe7 + (ev == "prune" ? "inc_prune" : "inc_expand"));
@@ -487,7 +525,7 @@ TEST(OmuSim, TraceACycleWindow) {
   const auto early = sim(dir, "--updates " + q(dir.path("u.txt")) + " -q --check none --trace " + q(fst) +
                                   " --trace-cycles 0:100 --json " + q(js));
   ASSERT_EQ(early.status, 0) << early.err;
-  const uint64_t first = std::stoull(json_value(omu::test::read_file(js), "trace_first_cycle"));
+  const uint64_t first = read_json(js).value("trace_first_cycle", uint64_t{0});
   EXPECT_GT(first, 0u);
   const auto rows2 = wave_rows(dir, fst, "TOP.omu_top.u_core.gen_pe[[]7[]].u_pe.state_q*");
   ASSERT_FALSE(rows2.empty());

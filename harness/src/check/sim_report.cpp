@@ -3,8 +3,11 @@
 #include "omu/check/sim_report.h"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 namespace omu {
 
@@ -22,66 +25,20 @@ std::string join(const std::vector<T>& v, const char* f) {
 
 std::string pct(uint64_t a, uint64_t b) { return b ? fmt::format("{:.2f} %", 100.0 * double(a) / double(b)) : "-"; }
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
-      case '\r': o += "\\r"; break;
-      default:
-        if (c < 0x20)
-          o += fmt::format("\\u{:04x}", c);
-        else
-          o += static_cast<char>(c);
-    }
-  }
-  return o;
+// The report's numbers that are not counts: 6 significant digits (printf's %g); a value that
+// has no fraction at that precision is a JSON integer, as %g prints it; non-finite: null.
+nlohmann::ordered_json num(double v) {
+  if (!std::isfinite(v)) return nullptr;
+  const std::string g = fmt::format("{:.6g}", v);
+  if (g.find_first_not_of("-0123456789") == std::string::npos) return std::stoll(g);
+  return std::strtod(g.c_str(), nullptr);
 }
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";
-  return fmt::format("{:.6g}", v);
+nlohmann::ordered_json nums(const std::vector<double>& v) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (double x : v) a.push_back(num(x));
+  return a;
 }
-
-class Json {
- public:
-  void field(const char* k, const std::string& v) { raw(k, "\"" + esc(v) + "\""); }
-  void field(const char* k, const char* v) { field(k, std::string(v)); }
-  void field(const char* k, uint64_t v) { raw(k, std::to_string(v)); }
-  void field(const char* k, unsigned v) { raw(k, std::to_string(v)); }
-  void field(const char* k, int v) { raw(k, std::to_string(v)); }
-  void field(const char* k, double v) { raw(k, num(v)); }
-  void field(const char* k, bool v) { raw(k, v ? "true" : "false"); }
-  void field(const char* k, const std::vector<uint64_t>& v) {
-    std::string s = "[";
-    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
-    raw(k, s + "]");
-  }
-  void field(const char* k, const std::vector<double>& v) {
-    std::string s = "[";
-    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
-    raw(k, s + "]");
-  }
-  void field(const char* k, const std::vector<std::string>& v) {
-    std::string s = "[";
-    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + ("\"" + esc(v[i]) + "\"");
-    raw(k, s + "]");
-  }
-  void null(const char* k) { raw(k, "null"); }
-  void raw(const char* k, const std::string& v) {
-    out_ += first_ ? "\n" : ",\n";
-    first_ = false;
-    out_ += fmt::format("  \"{}\": {}", k, v);
-  }
-  std::string str() const { return "{" + out_ + "\n}\n"; }
-
- private:
-  std::string out_;
-  bool first_ = true;
-};
 
 }  // namespace
 
@@ -162,96 +119,105 @@ std::string format_text(const SimReport& r) {
 }
 
 std::string format_json(const SimReport& r) {
-  Json j;
-  j.field("omu_sim_report_version", 1u);
-  j.field("input", r.input);
-  j.field("format", r.format);
-  j.field("mode", r.mode);
-  j.field("resolution", r.resolution);
-  if (r.max_range > 0)
-    j.field("max_range", r.max_range);
-  else
-    j.null("max_range");
-  j.field("pes", r.pes);
-  j.field("rows", r.rows);
-  j.field("check", r.check);
-  j.field("clock_ghz", r.clock_ghz);
-  j.field("scan_range", r.scan_range);
-  j.field("scans_in_file", r.scans_in_file);
-  j.field("scans", r.scans);
-  j.field("points", r.points);
-  j.field("points_rejected", r.points_rejected);
-  j.field("rays", r.rays);
-  j.field("voxel_updates", r.voxel_updates);
-  j.field("direct_updates", r.direct_updates);
-  j.field("cycles", r.cycles);
-  j.field("cycles_per_update", r.cycles_per_update);
-  j.field("pe_busy", r.pe_busy);
-  j.field("pe_updates", r.pe_updates);
-  j.field("pe_noops", r.pe_noops);
-  j.field("pe_prunes", r.pe_prunes);
-  j.field("pe_expands", r.pe_expands);
-  j.field("pe_refused", r.pe_refused);
-  j.field("pe_stall", r.pe_stall);
-  j.field("rows_used", r.rows_used);
-  j.field("rows_now", r.rows_now);
-  j.field("prunes", r.prunes);
-  j.field("expands", r.expands);
-  j.field("noops", r.noops);
-  j.field("refused", r.refused);
-  j.field("time_s", r.time_s);
-  j.field("scans_per_s", r.scans_per_s);
-  j.field("frames_per_s_320x240", r.frames_per_s_320x240);
-  j.field("updates_per_s", r.updates_per_s);
-  {
-    std::string a = "[";
-    for (size_t i = 0; i < r.per_scan.size(); ++i) {
-      const ScanStats& p = r.per_scan[i];
-      std::string busy;
-      for (size_t k = 0; k < p.pe_busy_cycles.size(); ++k) busy += (k ? ", " : "") + std::to_string(p.pe_busy_cycles[k]);
-      a += fmt::format("{}{{\"points\": {}, \"rays\": {}, \"voxel_updates\": {}, \"cycles\": {}, \"pe_busy_cycles\": [{}]}}",
-                       i ? ", " : "", p.points, p.rays, p.voxel_updates, p.cycles, busy);
-    }
-    j.raw("per_scan", a + "]");
+  nlohmann::ordered_json j;
+  j["omu_sim_report_version"] = 1;
+  j["input"] = r.input;
+  j["format"] = r.format;
+  j["mode"] = r.mode;
+  j["resolution"] = num(r.resolution);
+  j["max_range"] = r.max_range > 0 ? num(r.max_range) : nullptr;
+  j["pes"] = r.pes;
+  j["rows"] = r.rows;
+  j["check"] = r.check;
+  j["clock_ghz"] = num(r.clock_ghz);
+  j["scan_range"] = r.scan_range;
+  j["scans_in_file"] = r.scans_in_file;
+  j["scans"] = r.scans;
+  j["points"] = r.points;
+  j["points_rejected"] = r.points_rejected;
+  j["rays"] = r.rays;
+  j["voxel_updates"] = r.voxel_updates;
+  j["direct_updates"] = r.direct_updates;
+  j["cycles"] = r.cycles;
+  j["cycles_per_update"] = num(r.cycles_per_update);
+  j["pe_busy"] = nums(r.pe_busy);
+  j["pe_updates"] = r.pe_updates;
+  j["pe_noops"] = r.pe_noops;
+  j["pe_prunes"] = r.pe_prunes;
+  j["pe_expands"] = r.pe_expands;
+  j["pe_refused"] = r.pe_refused;
+  j["pe_stall"] = r.pe_stall;
+  j["rows_used"] = r.rows_used;
+  j["rows_now"] = r.rows_now;
+  j["prunes"] = r.prunes;
+  j["expands"] = r.expands;
+  j["noops"] = r.noops;
+  j["refused"] = r.refused;
+  j["time_s"] = num(r.time_s);
+  j["scans_per_s"] = num(r.scans_per_s);
+  j["frames_per_s_320x240"] = num(r.frames_per_s_320x240);
+  j["updates_per_s"] = num(r.updates_per_s);
+  nlohmann::ordered_json per_scan = nlohmann::ordered_json::array();
+  for (const ScanStats& p : r.per_scan) {
+    nlohmann::ordered_json s;
+    s["points"] = p.points;
+    s["rays"] = p.rays;
+    s["voxel_updates"] = p.voxel_updates;
+    s["cycles"] = p.cycles;
+    s["pe_busy_cycles"] = p.pe_busy_cycles;
+    per_scan.push_back(std::move(s));
   }
-  j.field("nodes", r.nodes);
-  j.field("leaves", r.leaves);
-  j.field("hw_errors", r.hw_errors);
-  j.field("assertion_error", r.assertion_error);
-  j.field("checked", r.checked);
-  j.field("checks_run", r.checks_run);
-  j.field("voxels_compared", r.voxels_compared);
-  j.field("leaves_compared", r.leaves_compared);
-  j.field("mismatches", r.mismatches);
-  j.field("query_mismatches", r.query_mismatches);
-  j.field("structure_mismatches", r.structure_mismatches);
-  j.field("value_mismatches", r.value_mismatches);
-  j.field("count_mismatches", r.count_mismatches);
-  j.field("counter_mismatches", r.counter_mismatches);
-  j.field("octomap_nodes", r.octomap_nodes);
-  j.field("octomap_leaves", r.octomap_leaves);
-  j.field("first_mismatches", r.first_mismatches);
+  j["per_scan"] = std::move(per_scan);
+  j["nodes"] = r.nodes;
+  j["leaves"] = r.leaves;
+  j["hw_errors"] = r.hw_errors;
+  j["assertion_error"] = r.assertion_error;
+  j["checked"] = r.checked;
+  j["checks_run"] = r.checks_run;
+  j["voxels_compared"] = r.voxels_compared;
+  j["leaves_compared"] = r.leaves_compared;
+  j["mismatches"] = r.mismatches;
+  j["query_mismatches"] = r.query_mismatches;
+  j["structure_mismatches"] = r.structure_mismatches;
+  j["value_mismatches"] = r.value_mismatches;
+  j["count_mismatches"] = r.count_mismatches;
+  j["counter_mismatches"] = r.counter_mismatches;
+  j["octomap_nodes"] = r.octomap_nodes;
+  j["octomap_leaves"] = r.octomap_leaves;
+  j["first_mismatches"] = r.first_mismatches;
   if (r.own_done) {
-    j.raw("octomap_own_raycast",
-          fmt::format("{{\"nodes\": {}, \"leaves\": {}, \"accelerator_leaves\": {}, "
-                      "\"accelerator_leaves_class_mismatches\": {}, \"accelerator_leaves_unknown\": {}, "
-                      "\"octomap_leaves\": {}, \"octomap_leaves_class_mismatches\": {}, \"octomap_leaves_unknown\": {}}}",
-                      r.own_nodes, r.own_leaves, r.own_acc_leaves, r.own_acc_class_mismatches, r.own_acc_unknown,
-                      r.own_ref_leaves, r.own_ref_class_mismatches, r.own_ref_unknown));
+    nlohmann::ordered_json o;
+    o["nodes"] = r.own_nodes;
+    o["leaves"] = r.own_leaves;
+    o["accelerator_leaves"] = r.own_acc_leaves;
+    o["accelerator_leaves_class_mismatches"] = r.own_acc_class_mismatches;
+    o["accelerator_leaves_unknown"] = r.own_acc_unknown;
+    o["octomap_leaves"] = r.own_ref_leaves;
+    o["octomap_leaves_class_mismatches"] = r.own_ref_class_mismatches;
+    o["octomap_leaves_unknown"] = r.own_ref_unknown;
+    j["octomap_own_raycast"] = std::move(o);
   } else {
-    j.null("octomap_own_raycast");
+    j["octomap_own_raycast"] = nullptr;
   }
-  j.field("ot", r.ot_path);
-  j.field("bt", r.bt_path);
-  j.field("trace", r.trace_path);
-  j.field("trace_first_cycle", r.trace_first);
-  j.field("trace_end_cycle", r.trace_last);  // exclusive
-  j.field("trace_event", r.trace_event);
-  j.field("wall_s", r.wall_s);
-  j.field("sim_wall_s", r.sim_wall_s);
-  j.field("exit_code", r.exit_code);
-  j.field("result", r.result);
-  return j.str();
+  j["ot"] = r.ot_path;
+  j["bt"] = r.bt_path;
+  j["trace"] = r.trace_path;
+  j["trace_first_cycle"] = r.trace_first;
+  j["trace_end_cycle"] = r.trace_last;  // exclusive
+  j["trace_event"] = r.trace_event;
+  j["wall_s"] = num(r.wall_s);
+  j["sim_wall_s"] = num(r.sim_wall_s);
+  j["exit_code"] = r.exit_code;
+  j["result"] = r.result;
+  // One top-level field per line, each value compact.
+  std::string out = "{";
+  bool first = true;
+  for (const auto& [key, value] : j.items()) {
+    out += first ? "\n  " : ",\n  ";
+    first = false;
+    out += nlohmann::ordered_json(key).dump() + ": " + value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  }
+  return out + "\n}\n";
 }
 
 }  // namespace omu
