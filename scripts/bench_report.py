@@ -175,35 +175,25 @@ def plots(res, bench, plot_dir):
 # --------------------------------------------------------------------------------------------
 # The report
 # --------------------------------------------------------------------------------------------
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--bench", required=True)
-    ap.add_argument("--doc", required=True)
-    ap.add_argument("--plots", required=True)
-    ap.add_argument("--paper", required=True)
-    ap.add_argument("--wall", type=float, default=0)
-    ap.add_argument("--runs", type=int, default=3)
-    a = ap.parse_args()
-
-    paper = paper_tables(a.paper)
-    t2 = paper["tab:map_details"]
-    t3 = paper["tab:latency_table"]
-    t4 = paper["tab:throughput_table"]
+def load_results(bench):
+    """The JSON results of every workload; exits if a required one is missing."""
     res = {}
     for key, _ in WORKLOADS:
         r = {
-            "gen": load(os.path.join(a.bench, f"{key}.scangen.json")),
-            "cpu": load(os.path.join(a.bench, f"{key}.octomap.json")),
-            "cpu_sub": load(os.path.join(a.bench, f"{key}_sim.octomap.json")),
-            "omu": load(os.path.join(a.bench, f"{key}_sim.omu.json")),
-            "subset": load(os.path.join(a.bench, f"{key}_sim.subset.json")),
+            "gen": load(os.path.join(bench, f"{key}.scangen.json")),
+            "cpu": load(os.path.join(bench, f"{key}.octomap.json")),
+            "cpu_sub": load(os.path.join(bench, f"{key}_sim.octomap.json")),
+            "omu": load(os.path.join(bench, f"{key}_sim.omu.json")),
+            "subset": load(os.path.join(bench, f"{key}_sim.subset.json")),
         }
         if not (r["gen"] and r["cpu"] and r["cpu_sub"] and r["subset"]):
-            sys.exit(f"bench_report: results of {key} missing in {a.bench}")
+            sys.exit(f"bench_report: results of {key} missing in {bench}")
         res[key] = r
-    plots(res, a.bench, a.plots)
+    return res
 
-    # ---- derived figures
+
+def derived_figures(res):
+    """Per workload: rates, times, speed-ups and estimates computed from the results."""
     d = {}
     for key, _ in WORKLOADS:
         r = res[key]
@@ -239,16 +229,35 @@ def main():
             x["est_speedup_cloud"] = x["cpu_cloud_s"] / x["est_t"]
             x["sim_rate"] = omu["cycles"] / omu["sim_wall_s"] if omu["sim_wall_s"] else None
         d[key] = x
+    return d
 
-    omu0 = next((res[k]["omu"] for k, _ in WORKLOADS if res[k]["omu"]), None)
-    rows_per_bank = omu0["rows"] if omu0 else "n/a"
-    clock = omu0["clock_ghz"] if omu0 else 1.0
-    P = lambda lab, row, i: paper[lab][2].get(row, ["n/a"] * 3)[i]  # noqa: E731
 
-    def row(name, vals):
-        return "| " + name + " | " + " | ".join(vals) + " |"
+class Report:
+    """What the sections of the report share: the arguments, the paper's tables, the results
+    (res), the derived figures (d), the workload keys (K) and the accelerator's configuration."""
 
-    K = [k for k, _ in WORKLOADS]
+    def __init__(self, a, paper, res, d):
+        self.a, self.paper, self.res, self.d = a, paper, res, d
+        self.t2 = paper["tab:map_details"]
+        self.t3 = paper["tab:latency_table"]
+        self.t4 = paper["tab:throughput_table"]
+        self.K = [k for k, _ in WORKLOADS]
+        omu0 = next((res[k]["omu"] for k, _ in WORKLOADS if res[k]["omu"]), None)
+        self.rows_per_bank = omu0["rows"] if omu0 else "n/a"
+        self.clock = omu0["clock_ghz"] if omu0 else 1.0
+
+    def P(self, lab, row, i):
+        """Cell i of a row of one of the paper's tables ("n/a" if the row is missing)."""
+        return self.paper[lab][2].get(row, ["n/a"] * 3)[i]
+
+
+def row(name, vals):
+    return "| " + name + " | " + " | ".join(vals) + " |"
+
+
+def section_intro(c):
+    """Title, provenance and the configuration of both sides."""
+    a, res, K, clock, rows_per_bank = c.a, c.res, c.K, c.clock, c.rows_per_bank
     L = []
     L.append("<!--\nCopyright 2026 The OMU Authors\nSPDX-License-Identifier: Apache-2.0\n-->")
     L.append("# OMU performance: the paper's environments, simulated\n")
@@ -268,7 +277,13 @@ def main():
         f".graph, same resolution and max range, **median of {a.runs} runs**. Frames/s are the paper's "
         "320x240-equivalent: points / 76,800 / time.\n"
     )
-    # ---- the main table
+    return L
+
+
+def section_summary(c):
+    """The main table, shaped like the paper's Tables II-IV."""
+    res, d, K, P, t2, t3, t4, clock = c.res, c.d, c.K, c.P, c.t2, c.t3, c.t4, c.clock
+    L = []
     L.append("## Summary (shaped like the paper's Tables II-IV)\n")
     L.append(
         f"Paper figures are quoted from the paper's LaTeX source: Table {roman(t2[0])} (\"{t2[1]}\"), "
@@ -318,8 +333,13 @@ def main():
         )
         + ".\n"
     )
+    return L
 
-    # ---- observations (computed)
+
+def section_observations(c):
+    """Observations computed from the figures."""
+    res, d, K, P, t4, rows_per_bank = c.res, c.d, c.K, c.P, c.t4, c.rows_per_bank
+    L = []
     L.append("## Observations\n")
     ob = []
     upp = ", ".join(f"{n} {d[k]['upd_ray'] / d[k]['points']:.1f} (paper {float(P('tab:map_details', 'Voxel Update (x 10^6)', i)) / float(P('tab:map_details', 'Point Cloud (x 10^6)', i)):.1f})" for i, (k, n) in enumerate(WORKLOADS))
@@ -344,8 +364,13 @@ def main():
     for o in ob:
         L.append("- " + o)
     L.append("")
+    return L
 
-    # ---- per-PE load
+
+def section_pe_load(c):
+    """Per-PE load balance."""
+    res, K = c.res, c.K
+    L = []
     L.append("## Per-PE load balance\n")
     L.append("![per-PE load](perf/pe_load.png)\n")
     L.append(
@@ -372,8 +397,13 @@ def main():
     L.append(row("sum", vals))
     L.append("")
     L.append("![cycles per update per scan](perf/cycles_per_update.png)\n")
+    return L
 
-    # ---- simulation speed
+
+def section_sim_speed(c):
+    """Simulation speed."""
+    res, d, K = c.res, c.d, c.K
+    L = []
     L.append("## Simulation speed\n")
     L.append("| | " + " | ".join(n for _, n in WORKLOADS) + " |")
     L.append("|---|" + "---|" * len(WORKLOADS))
@@ -387,8 +417,13 @@ def main():
         "This is why the accelerator is simulated on subsets: the full workloads would take the hours in the last row "
         "(one core, the host shared with other jobs).\n"
     )
+    return L
 
-    # ---- OctoMap details
+
+def section_octomap(c):
+    """OctoMap on this host."""
+    res, K = c.res, c.K
+    L = []
     L.append("## OctoMap on this host\n")
     L.append(
         "`build/omu-octomap-bench` (harness/tools/omu_octomap_bench.cpp): the .graph is read with `octomap::ScanGraph` and "
@@ -411,8 +446,13 @@ def main():
     L.append(row("insertPointCloud: computeUpdate alone (s)", [f"{res[k]['cpu']['cloud']['computeupdate_only_s']:.2f}" for k in K]))
     L.append(row("insertPointCloud: final tree (nodes)", [f"{res[k]['cpu']['cloud']['nodes']:,}" for k in K]))
     L.append("")
+    return L
 
-    # ---- cross-checks
+
+def section_cross_checks(c):
+    """Cross-checks between the accelerator and OctoMap."""
+    res, d, K = c.res, c.d, c.K
+    L = []
     L.append("## Cross-checks\n")
     L.append("| | " + " | ".join(n for _, n in WORKLOADS) + " |")
     L.append("|---|" + "---|" * len(WORKLOADS))
@@ -434,8 +474,13 @@ def main():
         "near-tie rays (docs/ray_caster.md); the map check compares the accelerator with OctoMap fed the accelerator's "
         "own keys.\n"
     )
+    return L
 
-    # ---- workloads
+
+def section_workloads(c):
+    """How the workloads were made."""
+    res, d, K, P = c.res, c.d, c.K, c.P
+    L = []
     L.append("## Workloads\n")
     L.append(
         "The paper's input scan graphs (OctoMap 3D scan dataset) are not available; the published final maps of the "
@@ -494,6 +539,12 @@ def main():
         "were chosen so that the points per scan are near Table II, but the ranges, hence voxel updates per point, "
         "follow from the maps and the ranges. The full workloads are the presets' own scan counts (66, 81, 92,361).\n"
     )
+    return L
+
+
+def section_reproduce(c):
+    """The commands that reproduce the bench."""
+    L = []
     L.append("## Reproduce\n")
     L.append(
         "```\nmake bench                       # = scripts/bench.sh build\n"
@@ -508,6 +559,27 @@ def main():
         "`*_sim.omu.json`, omu-sim reports `*_sim.omu.txt`, plot data and `plots.gp`). Workloads are regenerated only "
         "when omu-scangen's sources change (or `BENCH_REGEN=1`); everything else is rerun each time.\n"
     )
+    return L
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--bench", required=True)
+    ap.add_argument("--doc", required=True)
+    ap.add_argument("--plots", required=True)
+    ap.add_argument("--paper", required=True)
+    ap.add_argument("--wall", type=float, default=0)
+    ap.add_argument("--runs", type=int, default=3)
+    a = ap.parse_args()
+
+    paper = paper_tables(a.paper)
+    res = load_results(a.bench)
+    plots(res, a.bench, a.plots)
+    c = Report(a, paper, res, derived_figures(res))
+    L = []
+    for section in (section_intro, section_summary, section_observations, section_pe_load, section_sim_speed,
+                    section_octomap, section_cross_checks, section_workloads, section_reproduce):
+        L += section(c)
     os.makedirs(os.path.dirname(os.path.abspath(a.doc)), exist_ok=True)
     with open(a.doc, "w", encoding="utf-8") as f:
         f.write("\n".join(L))

@@ -623,7 +623,8 @@ def rval_expr(r, elem=None):
     return parts[0] if len(parts) == 1 else "{" + ", ".join(parts) + "}"
 
 
-def gen_rtl(rm):
+def _rtl_head(rm):
+    """Header comment, ports and the AXI4-Lite slave instance."""
     aw = rm.addr_w
     regs64 = rm.regs64()
     pushes = rm.pushes()
@@ -736,11 +737,20 @@ module omu_regs (
     .reg_rerr_i  (reg_rerr)
   );
 
+""" % (aw, ", ".join(r.name for r in pushes) or "none",
+       ", ".join(r.name for r in regs64) or "none", aw - 1, aw - 1))
+    return o
+
+
+def _rtl_storage(rm):
+    """Declarations: the _q/_d pairs of every field, push and 64-bit read state."""
+    regs64 = rm.regs64()
+    pushes = rm.pushes()
+    o = ["""\
   // -------------------------------------------------------------------------------------------
   // Storage
   // -------------------------------------------------------------------------------------------
-""" % (aw, ", ".join(r.name for r in pushes) or "none",
-       ", ".join(r.name for r in regs64) or "none", aw - 1, aw - 1))
+"""]
     for r in rm.regs:
         decl = []
         for f in r.fields:
@@ -770,8 +780,12 @@ module omu_regs (
         o.append("  logic         snap_take, snap_hit;\n")
         o.append("  logic [31:0]  snap_val;\n")
     o.append("  logic         rd_hit, wr_hit, wr_push, slverr;\n")
+    return o
 
-    # read values
+
+def _rtl_read_values(rm):
+    """Read values of every register (write-only fields read as 0)."""
+    o = []
     o.append("""
   // -------------------------------------------------------------------------------------------
   // Read values (write-only fields read as 0)
@@ -796,8 +810,14 @@ module omu_regs (
             o.append("      %s_rval[i*%d +: %d] = %s;\n" % (r.lname, r.width, r.width,
                                                           rval_expr(r, ename)))
             o.append("    end\n  end\n")
+    return o
 
-    # read decode
+
+def _rtl_read_decode(rm):
+    """Read decode: the word at reg_raddr, one case item per word."""
+    aw = rm.addr_w
+    regs64 = rm.regs64()
+    o = []
     o.append("""
   // -------------------------------------------------------------------------------------------
   // Read decode: the word at reg_raddr (only meaningful with reg_rreq)
@@ -843,8 +863,15 @@ module omu_regs (
     o.append("    endcase\n")
     o.append("  end\n")
     o.append("  assign reg_rerr = !rd_hit;\n")
+    return o
 
-    # write decode
+
+def _rtl_write_decode(rm):
+    """Write decode and next state, the 64-bit read capture."""
+    aw = rm.addr_w
+    regs64 = rm.regs64()
+    pushes = rm.pushes()
+    o = []
     o.append("""
   // -------------------------------------------------------------------------------------------
   // Write decode and next state
@@ -949,8 +976,13 @@ module omu_regs (
     end
   end
 """ % aw)
+    return o
 
-    # flops
+
+def _rtl_flops(rm):
+    """The flip-flops: reset values and q <= d."""
+    regs64 = rm.regs64()
+    o = []
     o.append("""
   // -------------------------------------------------------------------------------------------
   // Flip-flops
@@ -980,8 +1012,12 @@ module omu_regs (
     o.append("    end else begin\n")
     o.extend("      %s\n" % l for l in ff_copy)
     o.append("    end\n  end\n")
+    return o
 
-    # reg2hw
+
+def _rtl_reg2hw(rm):
+    """reg2hw_o, from flip-flops only."""
+    o = []
     o.append("""
   // -------------------------------------------------------------------------------------------
   // reg2hw: flip-flops only
@@ -999,8 +1035,13 @@ module omu_regs (
                 src = "%s_q" % f.sv
             o.append("    reg2hw_o.%s.%s = %s;\n" % (r.lname, name, src))
     o.append("  end\n")
+    return o
 
-    # assertions
+
+def _rtl_assertions(rm):
+    """Assertions on pushes and pulses."""
+    pushes = rm.pushes()
+    o = []
     o.append("""
   // -------------------------------------------------------------------------------------------
   // Assertions
@@ -1025,6 +1066,14 @@ module omu_regs (
             o.append("  `OMU_ASSERT(%sPulseOneCycle_A, (%s) |=> !(%s))\n" % (r.camel, x, x))
         if r.qe:
             o.append("  `OMU_ASSERT(%sQeOneCycle_A, %s_qe_q |=> !%s_qe_q)\n" % (r.camel, r.lname, r.lname))
+    return o
+
+
+def gen_rtl(rm):
+    o = []
+    for part in (_rtl_head, _rtl_storage, _rtl_read_values, _rtl_read_decode, _rtl_write_decode,
+                 _rtl_flops, _rtl_reg2hw, _rtl_assertions):
+        o.extend(part(rm))
     o.append("\nendmodule : omu_regs\n")
     return "".join(o)
 

@@ -502,25 +502,16 @@ std::optional<omu::events::Event> find_first_event(const Options& o, const omu::
   return hit;
 }
 
-int run(const Options& o) {
-  using Clock = std::chrono::steady_clock;
-  const auto t_start = Clock::now();
-  Progress progress(o.quiet);
-  omu::SimReport r;
-  r.input = o.updates.empty() ? o.input : o.updates;
-  r.resolution = o.res;
-  r.max_range = o.max_range;
-  r.mode = o.mode;
-  r.pes = o.pes;
-  r.check = o.check;
-  r.clock_ghz = o.clock_ghz;
-  r.ot_path = o.ot;
-  r.bt_path = o.bt;
-  r.json_path = o.json;
-
-  // ---- input -------------------------------------------------------------------------------
+// ---- input ---------------------------------------------------------------------------------
+// The scans or the voxel updates, with the outputs opened once first (a bad path fails before
+// the long run). False: the error is printed (exit status 2).
+struct Workload {
   std::vector<omu::PointScan> scans;
   std::vector<omu::KeyUpdate> updates;
+  size_t total_points = 0;
+};
+
+bool read_input(const Options& o, omu::SimReport& r, Workload& w, Progress& progress) {
   try {
     QuietStderr quiet(o.quiet);
     check_writable("--ot", o.ot);
@@ -528,13 +519,13 @@ int run(const Options& o) {
     check_writable("--json", o.json);
     check_writable("--trace", o.trace);
     if (!o.updates.empty()) {
-      updates = omu::read_voxel_updates(o.updates);
+      w.updates = omu::read_voxel_updates(o.updates);
       r.format = "updates";
       r.scan_range = "-";
       r.scans_in_file = 0;
     } else {
       size_t total = 0;
-      scans = omu::read_scans(o.input, o.scans, &total);
+      w.scans = omu::read_scans(o.input, o.scans, &total);
       r.format = omu::format_name(omu::input_format(o.input));
       r.scans_in_file = total;
       const size_t last = std::min(total, o.scans.last);
@@ -542,79 +533,70 @@ int run(const Options& o) {
     }
   } catch (const std::runtime_error& e) {  // InputError, reader errors
     std::fprintf(stderr, "omu-sim: error: %s\n", e.what());
-    return kExitUsage;
+    return false;
   }
-  size_t total_points = 0;
-  for (const auto& s : scans) total_points += s.points.size();
-  if (!updates.empty())
-    progress.message(fmt::format("{}: {} direct voxel updates", o.updates, updates.size()));
+  for (const auto& s : w.scans) w.total_points += s.points.size();
+  if (!w.updates.empty())
+    progress.message(fmt::format("{}: {} direct voxel updates", o.updates, w.updates.size()));
   else
-    progress.message(fmt::format("{} ({}): {} scan{} ({} in the file), {} points", o.input, r.format, scans.size(),
-                                 scans.size() == 1 ? "" : "s", r.scans_in_file, total_points));
+    progress.message(fmt::format("{} ({}): {} scan{} ({} in the file), {} points", o.input, r.format, w.scans.size(),
+                                 w.scans.size() == 1 ? "" : "s", r.scans_in_file, w.total_points));
+  return true;
+}
 
-  // ---- the accelerator -----------------------------------------------------------------------
-  omu::MapConfig cfg;
-  cfg.resolution = o.res;
-  cfg.max_range = o.max_range;
+// ---- the trace window ------------------------------------------------------------------------
+// --trace-cycles as given, or --trace-at's window around the event the first pass finds. False:
+// no such event (printed; exit status 2).
+bool choose_trace_window(const Options& o, const omu::MapConfig& cfg, const Workload& w, omu::SimReport& r,
+                         Progress& progress) {
   if (!o.trace.empty()) {
     r.trace_path = o.trace;
     r.trace_first = o.trace_first;
     r.trace_last = o.trace_last;
   }
-  if (o.trace_event >= 0) {
-    progress.message(fmt::format("--trace-at {}: first pass, looking for the event", o.trace_at));
-    const auto e = find_first_event(o, cfg, scans, updates);
-    if (!e) {
-      std::fprintf(stderr, "omu-sim: error: --trace-at %s: no such event in this input (%s)\n", o.trace_at.c_str(),
-                   r.input.c_str());
-      return kExitUsage;
-    }
-    r.trace_event = omu::events::to_string(*e);
-    r.trace_first = e->cycle > o.trace_span ? e->cycle - o.trace_span : 0;
-    r.trace_last = e->cycle + o.trace_span + 1;
-    progress.message(fmt::format("--trace-at {}: {}; tracing cycles {}..{}", o.trace_at, r.trace_event, r.trace_first,
-                                 r.trace_last - 1));
+  if (o.trace_event < 0) return true;
+  progress.message(fmt::format("--trace-at {}: first pass, looking for the event", o.trace_at));
+  const auto e = find_first_event(o, cfg, w.scans, w.updates);
+  if (!e) {
+    std::fprintf(stderr, "omu-sim: error: --trace-at %s: no such event in this input (%s)\n", o.trace_at.c_str(),
+                 r.input.c_str());
+    return false;
   }
-  omu::events::clear();
-  Session sess(kBuiltRows, cfg, {}, 1, "omu-sim");
-  omu::Driver& drv = sess.drv();
-  if (!o.trace.empty()) {
-    // The window: the hook runs once per cycle, before the rising edge of cycle dut().cycle().
-    auto& dut = sess.dut();
-    const uint64_t first = r.trace_first, last = r.trace_last;
-    const std::string path = o.trace;
-    sess.bus().set_tick_hook([&dut, first, last, path] {
-      const uint64_t c = dut.cycle();
-      if (c == first && !dut.tracing()) dut.start_trace(path);
-      if (c == last && dut.tracing()) dut.stop_trace();
-    });
-    if (first <= dut.cycle()) {  // the window starts during reset and set-up: trace from now
-      r.trace_first = dut.cycle();
-      dut.start_trace(path);
-    }
-  }
-  r.rows = drv.info().rows;
-  if (r.rows != kBuiltRows)
-    throw omu::DriverError(fmt::format("ROWS reads {}, the build says {}", r.rows, kBuiltRows));
+  r.trace_event = omu::events::to_string(*e);
+  r.trace_first = e->cycle > o.trace_span ? e->cycle - o.trace_span : 0;
+  r.trace_last = e->cycle + o.trace_span + 1;
+  progress.message(fmt::format("--trace-at {}: {}; tracing cycles {}..{}", o.trace_at, r.trace_event, r.trace_first,
+                               r.trace_last - 1));
+  return true;
+}
 
-  Drive d = drive_workload(sess, o, scans, updates, progress, r, {});
-  const omu::HwCounters& acc = d.acc;
-  const double sim_wall = d.sim_wall;
-  std::optional<omu::MapCheck>& last_check = d.last_check;
-  if (o.check == "final") progress.message("checked against OctoMap");
-
-  // ---- the map -----------------------------------------------------------------------------
-  if (sess.dut().tracing()) sess.dut().stop_trace();  // the window ran past the end
-  if (!o.trace.empty()) {
-    sess.bus().set_tick_hook({});
-    r.trace_last = std::min<uint64_t>(r.trace_last, sess.dut().cycle());
+// Traces the window [r.trace_first, r.trace_last) of the session's simulation.
+void arm_trace(Session& sess, const std::string& path, omu::SimReport& r) {
+  // The window: the hook runs once per cycle, before the rising edge of cycle dut().cycle().
+  auto& dut = sess.dut();
+  const uint64_t first = r.trace_first, last = r.trace_last;
+  sess.bus().set_tick_hook([&dut, first, last, path] {
+    const uint64_t c = dut.cycle();
+    if (c == first && !dut.tracing()) dut.start_trace(path);
+    if (c == last && dut.tracing()) dut.stop_trace();
+  });
+  if (first <= dut.cycle()) {  // the window starts during reset and set-up: trace from now
+    r.trace_first = dut.cycle();
+    dut.start_trace(path);
   }
-  const omu::HwCounters fin = drv.counters();
+}
+
+// ---- the map ---------------------------------------------------------------------------------
+// The accelerator's tree (from the last check, or walked now), the .ot/.bt files, and OctoMap's
+// own ray casting for the informational comparison. False: a file could not be written
+// (printed; exit status 2).
+bool export_map(const Options& o, const omu::MapConfig& cfg, const Workload& w, Drive& d, omu::Driver& drv,
+                omu::SimReport& r, Progress& progress) {
   std::vector<omu::Leaf> leaves;
-  if (last_check && last_check->walked) {
-    leaves = std::move(last_check->hw_leaves_list);
-    r.nodes = last_check->hw_nodes;
-    r.leaves = last_check->hw_leaves;
+  if (d.last_check && d.last_check->walked) {
+    leaves = std::move(d.last_check->hw_leaves_list);
+    r.nodes = d.last_check->hw_nodes;
+    r.leaves = d.last_check->hw_leaves;
   } else {
     const omu::TreeStats st = drv.walk_map([&](const omu::Leaf& l) { leaves.push_back(l); });
     r.nodes = st.nodes;
@@ -627,11 +609,11 @@ int run(const Options& o) {
     if (!o.bt.empty()) omu::write_bt(*hw_tree, o.bt);
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr, "omu-sim: error: %s\n", e.what());
-    return kExitUsage;
+    return false;
   }
-  if (o.check != "none" && !scans.empty()) {
+  if (o.check != "none" && !w.scans.empty()) {
     progress.message("running OctoMap with its own ray casting (informational comparison)");
-    const auto own = octomap_own(scans, o.res, o.max_range);
+    const auto own = octomap_own(w.scans, o.res, o.max_range);
     const omu::ClassCompare cc = omu::compare_classes(*hw_tree, own->tree());
     r.own_done = true;
     r.own_nodes = own->size();
@@ -643,11 +625,16 @@ int run(const Options& o) {
     r.own_ref_class_mismatches = cc.b_in_a_class_mismatches;
     r.own_ref_unknown = cc.b_unknown_in_a;
   }
+  return true;
+}
 
-  // ---- figures -----------------------------------------------------------------------------
+// ---- figures ---------------------------------------------------------------------------------
+// The counters summed over the scans (acc), the rows at the end (fin), and the rates at the clock.
+void fill_figures(const Options& o, const Workload& w, const omu::HwCounters& acc, const omu::HwCounters& fin,
+                  omu::SimReport& r) {
   r.checked = o.check != "none";
-  r.scans = scans.size();
-  r.points = total_points;
+  r.scans = w.scans.size();
+  r.points = w.total_points;
   r.points_rejected = acc.points_rejected;
   r.rays = acc.rays;
   r.voxel_updates = acc.voxel_updates;
@@ -675,10 +662,10 @@ int run(const Options& o) {
     r.frames_per_s_320x240 = double(r.points) / 76800.0 / r.time_s;
     r.updates_per_s = double(r.voxel_updates) / r.time_s;
   }
-  r.hw_errors = drv.errors().to_string();
-  r.assertion_error = sess.dut().error();
-  r.sim_wall_s = sim_wall;
+}
 
+// The verdict: exit status 1 for mismatches, refused updates or a fired assertion.
+void decide_result(omu::SimReport& r) {
   std::vector<std::string> fails;
   if (r.mismatches) fails.push_back(fmt::format("{} mismatches against OctoMap", r.mismatches));
   if (r.refused)
@@ -694,19 +681,71 @@ int run(const Options& o) {
     r.exit_code = kExitOk;
     r.result = r.checked ? "PASS: the accelerator's map equals OctoMap's" : "NOT CHECKED (--check none)";
   }
-  r.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+}
 
+// The text report on stdout and the JSON file; false: writing the JSON failed (printed).
+bool write_reports(const Options& o, const omu::SimReport& r) {
   std::fputs(omu::format_text(r).c_str(), stdout);
   std::fflush(stdout);
-  if (!o.json.empty()) {
-    std::ofstream j(o.json, std::ios::trunc);
-    j << omu::format_json(r);
-    if (!j.flush()) {
-      std::fprintf(stderr, "omu-sim: error: %s: writing the JSON report failed\n", o.json.c_str());
-      return kExitUsage;
-    }
+  if (o.json.empty()) return true;
+  std::ofstream j(o.json, std::ios::trunc);
+  j << omu::format_json(r);
+  if (!j.flush()) {
+    std::fprintf(stderr, "omu-sim: error: %s: writing the JSON report failed\n", o.json.c_str());
+    return false;
   }
-  return r.exit_code;
+  return true;
+}
+
+int run(const Options& o) {
+  using Clock = std::chrono::steady_clock;
+  const auto t_start = Clock::now();
+  Progress progress(o.quiet);
+  omu::SimReport r;
+  r.input = o.updates.empty() ? o.input : o.updates;
+  r.resolution = o.res;
+  r.max_range = o.max_range;
+  r.mode = o.mode;
+  r.pes = o.pes;
+  r.check = o.check;
+  r.clock_ghz = o.clock_ghz;
+  r.ot_path = o.ot;
+  r.bt_path = o.bt;
+  r.json_path = o.json;
+
+  Workload w;
+  if (!read_input(o, r, w, progress)) return kExitUsage;
+
+  // ---- the accelerator -----------------------------------------------------------------------
+  omu::MapConfig cfg;
+  cfg.resolution = o.res;
+  cfg.max_range = o.max_range;
+  if (!choose_trace_window(o, cfg, w, r, progress)) return kExitUsage;
+  omu::events::clear();
+  Session sess(kBuiltRows, cfg, {}, 1, "omu-sim");
+  omu::Driver& drv = sess.drv();
+  if (!o.trace.empty()) arm_trace(sess, o.trace, r);
+  r.rows = drv.info().rows;
+  if (r.rows != kBuiltRows)
+    throw omu::DriverError(fmt::format("ROWS reads {}, the build says {}", r.rows, kBuiltRows));
+
+  Drive d = drive_workload(sess, o, w.scans, w.updates, progress, r, {});
+  if (o.check == "final") progress.message("checked against OctoMap");
+  if (sess.dut().tracing()) sess.dut().stop_trace();  // the window ran past the end
+  if (!o.trace.empty()) {
+    sess.bus().set_tick_hook({});
+    r.trace_last = std::min<uint64_t>(r.trace_last, sess.dut().cycle());
+  }
+  const omu::HwCounters fin = drv.counters();
+  if (!export_map(o, cfg, w, d, drv, r, progress)) return kExitUsage;
+
+  fill_figures(o, w, d.acc, fin, r);
+  r.hw_errors = drv.errors().to_string();
+  r.assertion_error = sess.dut().error();
+  r.sim_wall_s = d.sim_wall;
+  decide_result(r);
+  r.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+  return write_reports(o, r) ? r.exit_code : kExitUsage;
 }
 
 }  // namespace

@@ -155,15 +155,22 @@ octomap::pose6d Pose::pose6d() const {
 // ---------------------------------------------------------------------------------------------
 // Trajectory
 // ---------------------------------------------------------------------------------------------
-std::vector<Pose> plan_trajectory(const octomap::OcTree& map, const TrajectoryOptions& o, PathInfo* info) {
-  if (o.scans <= 0) throw std::invalid_argument("scans must be positive");
-  const Grid g = rasterise(map);
+namespace {
+
+// 1. Fine columns (map resolution): 0 unseen (nothing known, or the sensor voxel unknown),
+//    1 blocked (something occupied where the body or the sensor would be), 2 traversable;
+//    ground = the column's lowest known voxel (-1: none).
+struct FineColumns {
+  std::vector<uint8_t> state;
+  std::vector<int> ground;
+};
+
+FineColumns classify_columns(const Grid& g, const TrajectoryOptions& o) {
   const double res = g.res;
-  // 1. Fine columns (map resolution): 0 unseen (nothing known, or the sensor voxel unknown),
-  //    1 blocked (something occupied where the body or the sensor would be), 2 traversable.
   const size_t nfine = static_cast<size_t>(g.nx) * g.ny;
-  std::vector<uint8_t> fstate(nfine, 0);
-  std::vector<int> fground(nfine, -1);
+  FineColumns f{std::vector<uint8_t>(nfine, 0), std::vector<int>(nfine, -1)};
+  std::vector<uint8_t>& fstate = f.state;
+  std::vector<int>& fground = f.ground;
   for (size_t c = 0; c < nfine; ++c) {
     // The ground: the lowest known voxel of the column (free or occupied). The published maps
     // do not always have an occupied floor (FR-079's floor is mostly free voxels, seen at a
@@ -190,135 +197,172 @@ std::vector<Pose> plan_trajectory(const octomap::OcTree& map, const TrajectoryOp
     for (int iz = b0; iz <= b1 && !blocked; ++iz) blocked = g.at(c, iz) == 2;
     if (!blocked) fstate[c] = 2;
   }
-  // 2. Planning cells of k x k columns (k * res >= plan_cell): traversable if some column is and
-  //    fewer than block_min are blocked (k > 1: at least 2, so that one stray voxel does not cut
-  //    a corridor; a wall crosses k columns); ground = the median ground of its traversable
-  //    columns.
-  const int k = std::max(1, static_cast<int>(std::ceil(o.plan_cell / res - 1e-9)));
-  const double cres = k * res;
-  const int nx = (g.nx + k - 1) / k, ny = (g.ny + k - 1) / k;
-  const size_t ncol = static_cast<size_t>(nx) * ny;
-  auto col = [&](int ix, int iy) { return static_cast<size_t>(iy) * nx + ix; };
-  std::vector<uint8_t> trav(ncol, 0), seen(ncol, 0);
+  return f;
+}
+
+// The planning grid: cells of k x k fine columns. trav: 0 not traversable, 1 traversable,
+// 2 filled by the closing; seen: something known in the cell; ground: m, top of the ground.
+struct PlanGrid {
+  int k = 1;
+  double cres = 0;  // m: cell size
+  int nx = 0, ny = 0;
+  double cx0 = 0, cy0 = 0;  // centre of cell (0, 0)
+  std::vector<uint8_t> trav, seen;
+  std::vector<double> ground;
+  size_t ncol() const { return static_cast<size_t>(nx) * ny; }
+  size_t col(int ix, int iy) const { return static_cast<size_t>(iy) * nx + ix; }
+};
+
+// 2. Planning cells of k x k columns (k * res >= plan_cell): traversable if some column is and
+//    fewer than block_min are blocked (k > 1: at least 2, so that one stray voxel does not cut
+//    a corridor; a wall crosses k columns); ground = the median ground of its traversable
+//    columns.
+PlanGrid plan_cells(const Grid& g, const FineColumns& f, const TrajectoryOptions& o) {
+  const double res = g.res;
+  PlanGrid p;
+  const int k = p.k = std::max(1, static_cast<int>(std::ceil(o.plan_cell / res - 1e-9)));
+  p.cres = k * res;
+  p.nx = (g.nx + k - 1) / k;
+  p.ny = (g.ny + k - 1) / k;
+  p.cx0 = g.x0 + (k - 1) * res / 2;
+  p.cy0 = g.y0 + (k - 1) * res / 2;
+  const size_t ncol = p.ncol();
+  p.trav.assign(ncol, 0);
+  p.seen.assign(ncol, 0);
+  p.ground.assign(ncol, 0.0);
   const int block_min = k == 1 ? 1 : std::max(2, k * k / 8);  // one stray voxel does not block a cell
-  std::vector<double> ground(ncol, 0.0);  // m: top of the ground
-  for (int cy = 0; cy < ny; ++cy)
-    for (int cx = 0; cx < nx; ++cx) {
+  for (int cy = 0; cy < p.ny; ++cy)
+    for (int cx = 0; cx < p.nx; ++cx) {
       std::vector<int> gs;
       int n_blocked = 0;
       for (int dy = 0; dy < k && cy * k + dy < g.ny; ++dy)
         for (int dx = 0; dx < k && cx * k + dx < g.nx; ++dx) {
-          const size_t f = g.col(cx * k + dx, cy * k + dy);
-          n_blocked += fstate[f] == 1;
-          if (fstate[f] == 2) gs.push_back(fground[f]);
+          const size_t fc = g.col(cx * k + dx, cy * k + dy);
+          n_blocked += f.state[fc] == 1;
+          if (f.state[fc] == 2) gs.push_back(f.ground[fc]);
         }
-      const size_t c = col(cx, cy);
+      const size_t c = p.col(cx, cy);
       const bool blocked = n_blocked >= block_min;
-      seen[c] = n_blocked > 0 || !gs.empty();
+      p.seen[c] = n_blocked > 0 || !gs.empty();
       if (blocked || gs.empty()) continue;
       std::nth_element(gs.begin(), gs.begin() + gs.size() / 2, gs.end());
-      ground[c] = g.z0 + gs[gs.size() / 2] * res + res / 2;
-      trav[c] = 1;
+      p.ground[c] = g.z0 + gs[gs.size() / 2] * res + res / 2;
+      p.trav[c] = 1;
     }
-  // Closing (dilate, then erode, by close_radius) of the traversable set over the cells where
-  // nothing is known: fills the unseen strips under the robot's own path and floor holes up to
-  // 2 * close_radius wide; a blocked cell is never filled. A filled cell takes the mean ground of
-  // the traversable cells within close_radius.
-  auto chamfer = [&](std::vector<double>& d) {  // in place: 0 = source, inf = elsewhere
-    const double r2c = std::sqrt(2.0);
-    auto get = [&](int ix, int iy) { return (ix < 0 || iy < 0 || ix >= nx || iy >= ny) ? 1e30 : d[col(ix, iy)]; };
-    for (int iy = 0; iy < ny; ++iy)
-      for (int ix = 0; ix < nx; ++ix) {
-        double& v = d[col(ix, iy)];
-        v = std::min({v, get(ix - 1, iy) + 1, get(ix, iy - 1) + 1, get(ix - 1, iy - 1) + r2c, get(ix + 1, iy - 1) + r2c});
-      }
-    for (int iy = ny - 1; iy >= 0; --iy)
-      for (int ix = nx - 1; ix >= 0; --ix) {
-        double& v = d[col(ix, iy)];
-        v = std::min({v, get(ix + 1, iy) + 1, get(ix, iy + 1) + 1, get(ix + 1, iy + 1) + r2c, get(ix - 1, iy + 1) + r2c});
-      }
-  };
-  const double rc = o.close_radius / cres;  // cells
-  if (rc > 0) {
-    std::vector<double> d1(ncol);
-    for (size_t c = 0; c < ncol; ++c) d1[c] = trav[c] ? 0.0 : 1e30;
-    chamfer(d1);
-    std::vector<uint8_t> dil(ncol, 0);
-    for (size_t c = 0; c < ncol; ++c) dil[c] = trav[c] || (!seen[c] && d1[c] <= rc + 1e-9);
-    std::vector<double> d2(ncol);
-    for (size_t c = 0; c < ncol; ++c) d2[c] = dil[c] ? 1e30 : 0.0;
-    chamfer(d2);
-    // integral images of the traversable grounds for the filled cells' mean ground
-    std::vector<double> sg((nx + 1) * static_cast<size_t>(ny + 1), 0.0), sn(sg.size(), 0.0);
-    auto I = [&](int ix, int iy) { return static_cast<size_t>(iy) * (nx + 1) + ix; };
-    for (int iy = 0; iy < ny; ++iy)
-      for (int ix = 0; ix < nx; ++ix) {
-        const size_t c = col(ix, iy);
-        sg[I(ix + 1, iy + 1)] = sg[I(ix, iy + 1)] + sg[I(ix + 1, iy)] - sg[I(ix, iy)] + (trav[c] ? ground[c] : 0.0);
-        sn[I(ix + 1, iy + 1)] = sn[I(ix, iy + 1)] + sn[I(ix + 1, iy)] - sn[I(ix, iy)] + (trav[c] ? 1.0 : 0.0);
-      }
-    const int ri = static_cast<int>(std::ceil(rc));
-    for (int iy = 0; iy < ny; ++iy)
-      for (int ix = 0; ix < nx; ++ix) {
-        const size_t c = col(ix, iy);
-        if (trav[c] || !dil[c] || d2[c] <= rc + 1e-9) continue;
-        const int x0 = std::max(0, ix - ri), x1 = std::min(nx, ix + ri + 1), y0 = std::max(0, iy - ri), y1 = std::min(ny, iy + ri + 1);
-        const double n = sn[I(x1, y1)] - sn[I(x0, y1)] - sn[I(x1, y0)] + sn[I(x0, y0)];
-        if (n <= 0) continue;
-        ground[c] = (sg[I(x1, y1)] - sg[I(x0, y1)] - sg[I(x1, y0)] + sg[I(x0, y0)]) / n;
-        trav[c] = 2;  // filled
-      }
-  }
-  size_t n_trav = 0;
-  for (size_t c = 0; c < ncol; ++c) n_trav += trav[c] != 0;
-  const double cx0 = g.x0 + (k - 1) * res / 2, cy0 = g.y0 + (k - 1) * res / 2;  // centre of cell (0, 0)
-  if (const char* pgm = std::getenv("OMU_SCANGEN_PGM")) {  // debugging aid: the traversability map
-    std::ofstream f(pgm, std::ios::binary);
-    f << "P5\n" << nx << " " << ny << "\n255\n";
-    for (int iy = ny - 1; iy >= 0; --iy)
-      for (int ix = 0; ix < nx; ++ix) {
-        const size_t c = col(ix, iy);
-        f.put(static_cast<char>(trav[c] == 1 ? 255 : trav[c] == 2 ? 200 : seen[c] ? 100 : 0));
-      }
-  }
-  // 3. Clearance: chamfer distance (1, sqrt 2) to the nearest blocked cell (or the border); cells
-  //    never seen are not traversable but do not reduce the clearance (small unseen specks).
-  const double inf = 1e30, r2 = std::sqrt(2.0);
-  std::vector<double> dist(ncol);
-  for (size_t c = 0; c < ncol; ++c) dist[c] = (trav[c] || !seen[c]) ? inf : 0.0;  // to blocked cells only
-  auto dget = [&](int ix, int iy) { return (ix < 0 || iy < 0 || ix >= nx || iy >= ny) ? 0.0 : dist[col(ix, iy)]; };
+  return p;
+}
+
+// Chamfer distance (1, sqrt 2) in cells over the planning grid, in place: 0 = source, 1e30 =
+// elsewhere; outside the grid counts as `outside`.
+void chamfer(const PlanGrid& p, std::vector<double>& d, double outside) {
+  const int nx = p.nx, ny = p.ny;
+  const double r2c = std::sqrt(2.0);
+  auto get = [&](int ix, int iy) { return (ix < 0 || iy < 0 || ix >= nx || iy >= ny) ? outside : d[p.col(ix, iy)]; };
   for (int iy = 0; iy < ny; ++iy)
     for (int ix = 0; ix < nx; ++ix) {
-      double& d = dist[col(ix, iy)];
-      if (d == 0.0) continue;
-      d = std::min({d, dget(ix - 1, iy) + 1, dget(ix, iy - 1) + 1, dget(ix - 1, iy - 1) + r2, dget(ix + 1, iy - 1) + r2});
+      double& v = d[p.col(ix, iy)];
+      v = std::min({v, get(ix - 1, iy) + 1, get(ix, iy - 1) + 1, get(ix - 1, iy - 1) + r2c, get(ix + 1, iy - 1) + r2c});
     }
   for (int iy = ny - 1; iy >= 0; --iy)
     for (int ix = nx - 1; ix >= 0; --ix) {
-      double& d = dist[col(ix, iy)];
-      if (d == 0.0) continue;
-      d = std::min({d, dget(ix + 1, iy) + 1, dget(ix, iy + 1) + 1, dget(ix + 1, iy + 1) + r2, dget(ix - 1, iy + 1) + r2});
+      double& v = d[p.col(ix, iy)];
+      v = std::min({v, get(ix + 1, iy) + 1, get(ix, iy + 1) + 1, get(ix + 1, iy + 1) + r2c, get(ix - 1, iy + 1) + r2c});
     }
-  auto usable = [&](size_t c) { return trav[c] && dist[c] * cres >= o.clearance; };
-  static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  auto neighbours = [&](size_t c, const std::function<void(size_t, double)>& f) {
-    const int ix = static_cast<int>(c % nx), iy = static_cast<int>(c / nx);
+}
+
+// Closing (dilate, then erode, by close_radius) of the traversable set over the cells where
+// nothing is known: fills the unseen strips under the robot's own path and floor holes up to
+// 2 * close_radius wide; a blocked cell is never filled. A filled cell takes the mean ground of
+// the traversable cells within close_radius.
+void close_gaps(PlanGrid& p, const TrajectoryOptions& o) {
+  const double rc = o.close_radius / p.cres;  // cells
+  if (!(rc > 0)) return;
+  const int nx = p.nx, ny = p.ny;
+  const size_t ncol = p.ncol();
+  std::vector<uint8_t>& trav = p.trav;
+  std::vector<double>& ground = p.ground;
+  std::vector<double> d1(ncol);
+  for (size_t c = 0; c < ncol; ++c) d1[c] = trav[c] ? 0.0 : 1e30;
+  chamfer(p, d1, 1e30);
+  std::vector<uint8_t> dil(ncol, 0);
+  for (size_t c = 0; c < ncol; ++c) dil[c] = trav[c] || (!p.seen[c] && d1[c] <= rc + 1e-9);
+  std::vector<double> d2(ncol);
+  for (size_t c = 0; c < ncol; ++c) d2[c] = dil[c] ? 1e30 : 0.0;
+  chamfer(p, d2, 1e30);
+  // integral images of the traversable grounds for the filled cells' mean ground
+  std::vector<double> sg((nx + 1) * static_cast<size_t>(ny + 1), 0.0), sn(sg.size(), 0.0);
+  auto I = [&](int ix, int iy) { return static_cast<size_t>(iy) * (nx + 1) + ix; };
+  for (int iy = 0; iy < ny; ++iy)
+    for (int ix = 0; ix < nx; ++ix) {
+      const size_t c = p.col(ix, iy);
+      sg[I(ix + 1, iy + 1)] = sg[I(ix, iy + 1)] + sg[I(ix + 1, iy)] - sg[I(ix, iy)] + (trav[c] ? ground[c] : 0.0);
+      sn[I(ix + 1, iy + 1)] = sn[I(ix, iy + 1)] + sn[I(ix + 1, iy)] - sn[I(ix, iy)] + (trav[c] ? 1.0 : 0.0);
+    }
+  const int ri = static_cast<int>(std::ceil(rc));
+  for (int iy = 0; iy < ny; ++iy)
+    for (int ix = 0; ix < nx; ++ix) {
+      const size_t c = p.col(ix, iy);
+      if (trav[c] || !dil[c] || d2[c] <= rc + 1e-9) continue;
+      const int x0 = std::max(0, ix - ri), x1 = std::min(nx, ix + ri + 1), y0 = std::max(0, iy - ri), y1 = std::min(ny, iy + ri + 1);
+      const double n = sn[I(x1, y1)] - sn[I(x0, y1)] - sn[I(x1, y0)] + sn[I(x0, y0)];
+      if (n <= 0) continue;
+      ground[c] = (sg[I(x1, y1)] - sg[I(x0, y1)] - sg[I(x1, y0)] + sg[I(x0, y0)]) / n;
+      trav[c] = 2;  // filled
+    }
+}
+
+// Debugging aid (env OMU_SCANGEN_PGM=FILE): the traversability map as a PGM image.
+void write_pgm(const PlanGrid& p, const char* path) {
+  std::ofstream f(path, std::ios::binary);
+  f << "P5\n" << p.nx << " " << p.ny << "\n255\n";
+  for (int iy = p.ny - 1; iy >= 0; --iy)
+    for (int ix = 0; ix < p.nx; ++ix) {
+      const size_t c = p.col(ix, iy);
+      f.put(static_cast<char>(p.trav[c] == 1 ? 255 : p.trav[c] == 2 ? 200 : p.seen[c] ? 100 : 0));
+    }
+}
+
+// 3. Clearance: chamfer distance (1, sqrt 2) to the nearest blocked cell (or the border); cells
+//    never seen are not traversable but do not reduce the clearance (small unseen specks).
+std::vector<double> clearance(const PlanGrid& p) {
+  std::vector<double> dist(p.ncol());
+  for (size_t c = 0; c < dist.size(); ++c) dist[c] = (p.trav[c] || !p.seen[c]) ? 1e30 : 0.0;  // to blocked cells only
+  chamfer(p, dist, 0.0);  // the border counts as blocked
+  return dist;
+}
+
+// The graph the path is searched in: usable cells (traversable with enough clearance), 8
+// neighbours each, steps up to max_step.
+struct CellGraph {
+  const PlanGrid& p;
+  const std::vector<double>& dist;
+  const TrajectoryOptions& o;
+
+  bool usable(size_t c) const { return p.trav[c] && dist[c] * p.cres >= o.clearance; }
+
+  void neighbours(size_t c, const std::function<void(size_t, double)>& f) const {
+    static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+    static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+    const double r2 = std::sqrt(2.0);
+    const int ix = static_cast<int>(c % p.nx), iy = static_cast<int>(c / p.nx);
     for (int j = 0; j < 8; ++j) {
       const int jx = ix + kDx[j], jy = iy + kDy[j];
-      if (jx < 0 || jy < 0 || jx >= nx || jy >= ny) continue;
-      const size_t n = col(jx, jy);
-      if (!usable(n) || std::abs(ground[n] - ground[c]) > o.max_step + 1e-9) continue;
+      if (jx < 0 || jy < 0 || jx >= p.nx || jy >= p.ny) continue;
+      const size_t n = p.col(jx, jy);
+      if (!usable(n) || std::abs(p.ground[n] - p.ground[c]) > o.max_step + 1e-9) continue;
       f(n, j < 4 ? 1.0 : r2);
     }
-  };
-  // 4. Largest component.
+  }
+};
+
+// 4. Largest component: its size (0: no usable cell) and one of its cells.
+std::pair<size_t, size_t> largest_component(const CellGraph& gr) {
+  const size_t ncol = gr.p.ncol();
   std::vector<int> comp(ncol, -1);
-  int best = -1;
   size_t best_size = 0, best_seed = 0;
   int label = 0;
   for (size_t c = 0; c < ncol; ++c) {
-    if (!usable(c) || comp[c] >= 0) continue;
+    if (!gr.usable(c) || comp[c] >= 0) continue;
     std::vector<size_t> stack{c};
     comp[c] = label;
     size_t size = 0;
@@ -326,7 +370,7 @@ std::vector<Pose> plan_trajectory(const octomap::OcTree& map, const TrajectoryOp
       const size_t u = stack.back();
       stack.pop_back();
       ++size;
-      neighbours(u, [&](size_t n, double) {
+      gr.neighbours(u, [&](size_t n, double) {
         if (comp[n] < 0) {
           comp[n] = label;
           stack.push_back(n);
@@ -335,14 +379,18 @@ std::vector<Pose> plan_trajectory(const octomap::OcTree& map, const TrajectoryOp
     }
     if (size > best_size) {
       best_size = size;
-      best = label;
       best_seed = c;
     }
     ++label;
   }
-  if (best < 0 || best_size < 2)
-    throw std::runtime_error(fmt::format("no free space with {} m clearance for a {} m sensor", o.clearance, o.sensor_height));
-  // 5. Double Dijkstra sweep: the clearance-weighted "diameter" of the component.
+  return {best_size, best_seed};
+}
+
+// 5. Double Dijkstra sweep from `seed`: the clearance-weighted "diameter" of its component, as
+//    the cells from one end to the other.
+std::vector<size_t> diameter_path(const CellGraph& gr, size_t seed) {
+  const size_t ncol = gr.p.ncol();
+  const double inf = 1e30;
   std::vector<double> cost(ncol);
   std::vector<size_t> parent(ncol);
   auto dijkstra = [&](size_t src) {
@@ -358,8 +406,8 @@ std::vector<Pose> plan_trajectory(const octomap::OcTree& map, const TrajectoryOp
       q.pop();
       if (cu > cost[u]) continue;
       if (cu > cost[far] || (cu == cost[far] && u < far)) far = u;
-      neighbours(u, [&, cu = cu, u = u](size_t n, double len) {
-        const double cn = cu + len * (1.0 + o.center_weight / (dist[n] * cres));
+      gr.neighbours(u, [&, cu = cu, u = u](size_t n, double len) {
+        const double cn = cu + len * (1.0 + gr.o.center_weight / (gr.dist[n] * gr.p.cres));
         if (cn < cost[n]) {
           cost[n] = cn;
           parent[n] = u;
@@ -369,24 +417,36 @@ std::vector<Pose> plan_trajectory(const octomap::OcTree& map, const TrajectoryOp
     }
     return far;
   };
-  const size_t a = dijkstra(best_seed);
+  const size_t a = dijkstra(seed);
   const size_t b = dijkstra(a);
   std::vector<size_t> cells;
   for (size_t u = b;; u = parent[u]) {
     cells.push_back(u);
     if (u == a) break;
   }
-  // 6. Polyline of sensor positions, smoothed over +-0.5 m (a moving average of the cell centres;
-  //    a smoothed point that is not free in the map falls back to its cell centre).
-  std::vector<octomap::point3d> raw;
-  for (size_t c : cells) {
-    const int ix = static_cast<int>(c % nx), iy = static_cast<int>(c / nx);
-    raw.emplace_back(static_cast<float>(cx0 + ix * cres), static_cast<float>(cy0 + iy * cres),
-                     static_cast<float>(ground[c] + o.sensor_height));
-  }
-  const int w = std::max(0, static_cast<int>(std::lround(0.5 / cres)));
+  return cells;
+}
+
+// 6. Polyline of sensor positions, smoothed over +-0.5 m (a moving average of the cell centres;
+//    a smoothed point that is not free in the map falls back to its cell centre), with the
+//    arc length s at each point.
+struct Polyline {
   std::vector<octomap::point3d> pts;
   std::vector<double> s{0.0};
+};
+
+Polyline smooth_path(const octomap::OcTree& map, const PlanGrid& p, const std::vector<size_t>& cells,
+                     const TrajectoryOptions& o) {
+  std::vector<octomap::point3d> raw;
+  for (size_t c : cells) {
+    const int ix = static_cast<int>(c % p.nx), iy = static_cast<int>(c / p.nx);
+    raw.emplace_back(static_cast<float>(p.cx0 + ix * p.cres), static_cast<float>(p.cy0 + iy * p.cres),
+                     static_cast<float>(p.ground[c] + o.sensor_height));
+  }
+  const int w = std::max(0, static_cast<int>(std::lround(0.5 / p.cres)));
+  Polyline line;
+  std::vector<octomap::point3d>& pts = line.pts;
+  std::vector<double>& s = line.s;
   for (size_t i = 0; i < raw.size(); ++i) {
     octomap::point3d m(0, 0, 0);
     int n = 0;
@@ -400,13 +460,20 @@ std::vector<Pose> plan_trajectory(const octomap::OcTree& map, const TrajectoryOp
     const octomap::OcTreeNode* nd = map.search(m);
     pts.push_back(nd && !map.isNodeOccupied(nd) ? m : raw[i]);
     if (pts.size() > 1) {
-      const auto& p = pts[pts.size() - 2];
-      const auto& q = pts.back();
-      s.push_back(s.back() + std::hypot(q.x() - p.x(), q.y() - p.y()));
+      const auto& a = pts[pts.size() - 2];
+      const auto& b = pts.back();
+      s.push_back(s.back() + std::hypot(b.x() - a.x(), b.y() - a.y()));
     }
   }
+  return line;
+}
+
+// 7. The poses along the polyline: evenly over one pass, or one every `spacing` m back and
+//    forth; heading = the path direction over +-1 m.
+std::vector<Pose> place_poses(const octomap::OcTree& map, const Polyline& line, const TrajectoryOptions& o) {
+  const std::vector<octomap::point3d>& pts = line.pts;
+  const std::vector<double>& s = line.s;
   const double L = s.back();
-  if (L <= 0) throw std::runtime_error("the free-space path has zero length");
   auto at = [&](double u) {
     u = std::clamp(u, 0.0, L);
     const size_t i = std::min(pts.size() - 2, static_cast<size_t>(std::upper_bound(s.begin(), s.end(), u) - s.begin()) - 1);
@@ -437,19 +504,42 @@ std::vector<Pose> plan_trajectory(const octomap::OcTree& map, const TrajectoryOp
     }
     poses.push_back(Pose{p.x(), p.y(), p.z(), yaw});
   }
+  return poses;
+}
+
+}  // namespace
+
+std::vector<Pose> plan_trajectory(const octomap::OcTree& map, const TrajectoryOptions& o, PathInfo* info) {
+  if (o.scans <= 0) throw std::invalid_argument("scans must be positive");
+  const Grid g = rasterise(map);
+  const FineColumns fine = classify_columns(g, o);
+  PlanGrid p = plan_cells(g, fine, o);
+  close_gaps(p, o);
+  size_t n_trav = 0;
+  for (size_t c = 0; c < p.ncol(); ++c) n_trav += p.trav[c] != 0;
+  if (const char* pgm = std::getenv("OMU_SCANGEN_PGM")) write_pgm(p, pgm);
+  const std::vector<double> dist = clearance(p);
+  const CellGraph gr{p, dist, o};
+  const auto [best_size, best_seed] = largest_component(gr);
+  if (best_size < 2)
+    throw std::runtime_error(fmt::format("no free space with {} m clearance for a {} m sensor", o.clearance, o.sensor_height));
+  const std::vector<size_t> cells = diameter_path(gr, best_seed);
+  const Polyline line = smooth_path(map, p, cells, o);
+  if (line.s.back() <= 0) throw std::runtime_error("the free-space path has zero length");
+  std::vector<Pose> poses = place_poses(map, line, o);
   if (info) {
-    info->columns = ncol;
+    info->columns = p.ncol();
     info->traversable = n_trav;
     info->component = best_size;
     info->path_cells = cells.size();
-    info->path_length = L;
+    info->path_length = line.s.back();
     std::vector<double> cl;
-    for (size_t c : cells) cl.push_back(dist[c] * cres);
+    for (size_t c : cells) cl.push_back(dist[c] * p.cres);
     std::sort(cl.begin(), cl.end());
     info->min_clearance = cl.front();
     info->median_clearance = cl[cl.size() / 2];
-    info->start = pts.front();
-    info->end = pts.back();
+    info->start = line.pts.front();
+    info->end = line.pts.back();
   }
   return poses;
 }
