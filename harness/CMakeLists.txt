@@ -42,7 +42,7 @@ target_include_directories(omu_check PUBLIC include)
 target_link_libraries(omu_check PUBLIC omu_driver omu_ref omu_model fmt::fmt PRIVATE nlohmann_json::nlohmann_json)
 
 # omu-sim: the verilated omu_top with OMU_SIM_ROWS rows per bank (a compile-time parameter:
-# scan.dat at 0.2 m needs 8,384 rows in its busiest PE).
+# scan.dat at 0.2 m needs 8,598 rows in its busiest PE, its high-water mark PE_ROWS_HWM).
 set(OMU_SIM_ROWS 16384 CACHE STRING "Rows per bank of the omu_top that omu-sim simulates (-GRows)")
 add_executable(omu-sim tools/omu_sim.cpp)
 target_link_libraries(omu-sim PRIVATE omu_vsim omu_check omu_io omu_driver omu_ref omu_model CLI11::CLI11)
@@ -50,5 +50,11 @@ omu_verilate(omu-sim TOP omu_top PREFIX Vomu_top PARAMS Rows=${OMU_SIM_ROWS})
 target_compile_definitions(omu-sim PRIVATE OMU_SIM_DEFAULT_INPUT="${CMAKE_SOURCE_DIR}/data/scan.dat.bz2")
 set_target_properties(omu-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-# omu-scangen: the virtual range sensor of the benchmarks (issue 6; docs/performance.md).
+# omu-scangen: the virtual range sensor of the benchmarks (docs/performance.md).
 include(${CMAKE_CURRENT_SOURCE_DIR}/tools/omu_scangen.cmake OPTIONAL)
+
+# omu-raymap: the rows per PE a scan needs (OctoMap in OMU's ray semantics with the quantised
+# parameters; scripts/synth_rows.py --scan runs it).
+add_executable(omu-raymap tools/omu_raymap.cpp)
+target_link_libraries(omu-raymap PRIVATE omu_ref omu_model CLI11::CLI11)
+set_target_properties(omu-raymap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -5,7 +5,7 @@
 
   synth_rows.py MAP.bt|MAP.ot ...
   synth_rows.py --scan SCAN [--scan SCAN ...] [--res R] [--max-range M] [--first-scans N]
-                [--float-params] [--ot-dir DIR]
+                [--float-params] [--ot-dir DIR] [--build DIR]
 
 Reads OctoMap's binary (.bt, maximum-likelihood) or full (.ot, log-odds) octree files and
 counts, for every first-level octant (= one PE of omu_top, the key's top bit per axis), the
@@ -13,12 +13,13 @@ rows that octant's subtree takes in the PE's memory: one row for the PE root (ro
 row per inner node at depths 1..15 (an inner node's row holds its 8 children; docs/pe.md).
 A map fits when Rows >= the largest count of the 8 (all PEs have the same Rows).
 
---scan builds the map first: scripts/synth_rows_raymap.cpp (compiled on first use with g++
-and liboctomap, cached under $XDG_CACHE_HOME or /tmp) feeds the scan (.graph, or x-y-z text
-such as OctoMap's scan.dat, .bz2 accepted) to OctoMap in OMU's ray semantics with the
-accelerator's quantised parameters, which builds the same tree as the PEs (docs/pe.md), and
-tracks the rows in use per PE after every update. Its "peak" column is what Rows must be (the
-PEs' rows_hwm_o: rows freed by pruning are reused, so the peak, not the final map, counts).
+--scan builds the map first: build/omu-raymap (harness/tools/omu_raymap.cpp, a target of the
+CMake build: `cmake --build build --target omu-raymap`; --build names another build directory)
+feeds the scan (.graph, or x-y-z text such as OctoMap's scan.dat, .bz2 accepted) to OctoMap in
+OMU's ray semantics (omu::ref::ray_updates) with the accelerator's quantised parameters, which
+builds the same tree as the PEs (docs/pe.md), and tracks the rows in use per PE after every
+update. Its "peak" column is what Rows must be (the PEs' rows_hwm_o: rows freed by pruning are
+reused, so the peak, not the final map, counts).
 The numbers are those of the PE_ROWS_USED / PE_ROWS_HWM registers (an empty PE reads 1: row
 0). Checked: OctoMap's scan.dat at 0.2 m gives octant 5 = 8,384 rows at the end and a peak of
 8,598, exactly the rows_used_o/rows_hwm_o of the simulated PE on the same stream; the peaks of
@@ -40,12 +41,13 @@ Python 3 standard library only; .bt/.ot layouts as in OctoMap 1.9 (see
 
 import argparse
 import bz2
-import hashlib
 import math
 import os
 import subprocess
 import sys
 import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def read_header(f, magic):
@@ -119,23 +121,12 @@ def count_ot(data):
     return rows, nodes
 
 
-def build_raymap():
-    """Compile scripts/synth_rows_raymap.cpp once (cached by its content) and return its path."""
-    src = os.path.join(os.path.dirname(os.path.abspath(__file__)), "synth_rows_raymap.cpp")
-    with open(src, "rb") as f:
-        digest = hashlib.sha256(f.read()).hexdigest()[:16]
-    cache = os.path.join(os.environ.get("XDG_CACHE_HOME") or tempfile.gettempdir(),
-                         "omu-synth-rows")
-    exe = os.path.join(cache, "raymap-" + digest)
-    if not os.path.exists(exe):
-        os.makedirs(cache, exist_ok=True)
-        cxx = os.environ.get("CXX", "g++")
-        cmd = [cxx, "-O2", "-std=c++17", src, "-loctomap", "-loctomath", "-o", exe + ".tmp"]
-        r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        if r.returncode:
-            raise SystemExit("synth_rows: cannot build %s (needs %s and liboctomap-dev):\n%s"
-                             % (src, cxx, r.stdout))
-        os.replace(exe + ".tmp", exe)
+def raymap_path(build):
+    """The omu-raymap binary of the build directory (built by CMake with the project)."""
+    exe = os.path.join(build, "omu-raymap")
+    if not os.access(exe, os.X_OK):
+        raise SystemExit("synth_rows: %s not found; build it: cmake --build %s --target omu-raymap"
+                         % (exe, build))
     return exe
 
 
@@ -149,7 +140,7 @@ def run_raymap(a, scan, workdir, index):
     base = os.path.basename(path)
     ot = a.ot_dir and os.path.join(a.ot_dir, "%s_%g.ot" % (base, a.res)) or \
         os.path.join(workdir, "%d_%s.ot" % (index, base))
-    cmd = [build_raymap(), path, repr(a.res), ot]
+    cmd = [raymap_path(a.build), path, repr(a.res), ot]
     if a.max_range:
         cmd += ["--max-range", repr(a.max_range)]
     if a.first_scans:
@@ -163,7 +154,7 @@ def run_raymap(a, scan, workdir, index):
         raise SystemExit("synth_rows: %s failed:\n%s" % (" ".join(cmd), r.stdout))
     lines = r.stdout.splitlines()
     peak = [int(x) for x in next(l for l in lines if "peak rows" in l).rsplit(":", 1)[1].split()]
-    return ot, peak, next(l for l in lines if l.startswith("raymap: ") and "scans" in l)
+    return ot, peak, next(l for l in lines if l.startswith("omu-raymap: ") and "scans" in l)
 
 
 def count_file(path):
@@ -198,6 +189,8 @@ def main():
     ap.add_argument("--float-params", action="store_true",
                     help="--scan: OctoMap's float parameters instead of the quantised ones")
     ap.add_argument("--ot-dir", metavar="DIR", help="--scan: keep the .ot (and its .bt) here")
+    ap.add_argument("--build", metavar="DIR", default=os.path.join(ROOT, "build"),
+                    help="--scan: the CMake build directory with omu-raymap (default: build/)")
     a = ap.parse_args()
     if not a.maps and not a.scan:
         ap.error("give map files or --scan FILE")

@@ -1,7 +1,7 @@
 # Copyright 2026 The OMU Authors
 # SPDX-License-Identifier: Apache-2.0
 #
-# The benchmark tools of issue 6 (docs/performance.md), included from harness/CMakeLists.txt:
+# The benchmark tools (docs/performance.md), included from harness/CMakeLists.txt:
 #   omu_scangen        the virtual range sensor library (harness/src/scangen/scangen.cpp), unit-tested in
 #                      verif/host;
 #   omu-scangen        writes .graph workloads from the published OctoMap maps;
