@@ -17,10 +17,12 @@ BUILD   ?= build
 JOBS    ?= $(shell nproc)
 CTEST_ARGS ?=
 
-# Debian 12 packages. Keep in sync with docs/ (README "Set up").
+# Debian 12 packages. Keep in sync with docs/ (README "Set up"). z3: make formal; opensta: the
+# SDC check (ctest checks.sta_asic_sdc); nlohmann-json3-dev, libcli11-dev: omu-sim's JSON and flags.
 DEB_PKGS := build-essential cmake ccache python3 bzip2 \
-            verilator yosys z3 gtkwave \
-            liboctomap-dev octomap-tools libpcl-dev libfmt-dev libgtest-dev
+            verilator yosys z3 opensta gtkwave \
+            liboctomap-dev octomap-tools libpcl-dev libfmt-dev libgtest-dev \
+            nlohmann-json3-dev libcli11-dev
 
 # Top modules linted on their own, in file-list order.
 TOPS := omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu_core omu_top
@@ -50,9 +52,6 @@ LINT_FLAGS := --lint-only -Wall --assert lint/omu.vlt -f rtl/omu.f
 .PHONY: all build deps test lint synth formal export-filelist bench clean
 
 all: build
-
-# OpenSTA, for the SDC check (constraints/check/run_sta.sh, ctest checks.sta_asic_sdc).
-DEB_PKGS += opensta
 
 deps:
 	@if [ "$$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi; \

@@ -1,7 +1,7 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// omu_pe with a tiny memory (OMU_PE_ROWS rows per bank): memory-full refusal, the sticky
+// omu_pe with a tiny memory (OMU_PARAM_ROWS rows per bank): memory-full refusal, the sticky
 // overflow flag, consistency of the map after refusals, and row reuse through the prune
 // stack under prune/expand churn.
 #include <gtest/gtest.h>
@@ -19,7 +19,7 @@ using Pe = PeDriver<Vomu_pe>;
 
 namespace {
 
-constexpr unsigned kRows = OMU_PE_ROWS;
+constexpr unsigned kRows = OMU_PARAM_ROWS;
 
 Key key_at(unsigned i) {
   // Paths that share only the PE root: differ at depth 1.
@@ -94,12 +94,10 @@ TEST(PeMemFull, ExpansionRefusedInsideAFullMap) {
 }
 
 TEST(PeMemFull, StackReuseKeepsRowsBoundedUnderChurn) {
-  const uint64_t seed = omu::test_seed(77);
-  std::printf("[seed] OMU_SEED=%llu verif/pe/test_pe_memfull --gtest_filter='*Churn*'\n",
-              static_cast<unsigned long long>(seed));
+  const uint64_t seed = omu::tb::seed(77);
   omu::Dut<Vomu_pe> dut;
-  Pe pe(dut, kRows, {"none", 0, 0}, seed);
-  pe.set_replay("OMU_SEED=" + std::to_string(seed));
+  Pe pe(dut, kRows, omu::tb::patterns::none(), seed);
+  pe.set_replay(omu::tb::replay(seed));
   std::mt19937_64 rng(seed);
   const Key b{0x3000, 0x3000, 0x3000};
   unsigned max_used = 0;
