@@ -29,8 +29,8 @@ TOPS := omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu
 # runs would only repeat it. xilinx: omu_top with SYNTH_XILINX_PARAMS, checked against
 # SYNTH_XILINX_PART. depth: logic-depth estimate of the PE, the DDA step, the float units of
 # the ray caster front end and the AXI decode.
-SYNTH_TOPS ?= omu_sram_1rw:mem,generic omu_fifo:mem,generic omu_ray_fadd:depth \
-              omu_ray_fmul:depth omu_ray_f2fix:depth omu_ray_dda:depth \
+SYNTH_TOPS ?= omu_sram_1rw:mem,generic omu_fifo:mem,generic omu_fp_add:depth \
+              omu_fp_mul:depth omu_ray_f2fix:depth omu_ray_dda:depth \
               omu_ray_caster:mem omu_regs:mem,depth omu_prune_stack:mem,generic \
               omu_pe:mem,depth omu_top:mem,generic,xilinx
 # Reduced-memory FPGA configuration: 8 PEs x (8 banks 2048x64 + stack 2048x11) = 264 BRAM36.

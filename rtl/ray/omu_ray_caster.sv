@@ -142,17 +142,17 @@ module omu_ray_caster #(
   end
 
   for (genvar i = 0; i < 3; i++) begin : gen_fp
-    omu_ray_fadd u_add (
+    omu_fp_add u_add (
       .a_i (add_a[32*i +: 32]),
       .b_i (add_b[32*i +: 32]),
       .y_o (add_y[32*i +: 32])
     );
-    omu_ray_fmul u_mul (
+    omu_fp_mul u_mul (
       .a_i (mul_a[32*i +: 32]),
       .b_i (mul_b[32*i +: 32]),
       .y_o (mul_y[32*i +: 32])
     );
-    omu_ray_fdiv u_div (
+    omu_fp_div u_div (
       .clk_i   (clk_i),
       .rst_ni  (rst_ni),
       .start_i (div_start),
@@ -163,7 +163,7 @@ module omu_ray_caster #(
     );
   end : gen_fp
 
-  omu_ray_fsqrt u_sqrt (
+  omu_fp_sqrt u_sqrt (
     .clk_i   (clk_i),
     .rst_ni  (rst_ni),
     .start_i (sqrt_start),
@@ -172,7 +172,7 @@ module omu_ray_caster #(
     .y_o     (sqrt_y)
   );
 
-  omu_ray_fle_sq u_le (
+  omu_fp_le_sq u_le (
     .s_i  (ns_q),
     .m_i  (mr_q),
     .le_o (le)

@@ -1,11 +1,12 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// The ray caster's float32 and fixed-point units on their own, each verilated as its own top
-// (verif/ray/CMakeLists.txt builds this file once per unit, OMU_RAY_UNIT selects it), against
-// the C++ model's functions (omu::sf::*, omu::ray_to_fixed) and, for the float operations,
-// the host FPU too: random operands of every class (normal, subnormal, zero, Inf, NaN, near
-// overflow/underflow, close exponents), bit for bit (any NaN counts as equal to any NaN).
+// The float32 units (rtl/fp/) and the ray caster's fixed-point key conversion on their own,
+// each verilated as its own top (verif/fp/CMakeLists.txt builds this file once per unit,
+// OMU_RAY_UNIT selects it), against the C++ model's functions (omu::sf::*,
+// omu::ray_to_fixed) and, for the float operations, the host FPU too: random operands of
+// every class (normal, subnormal, zero, Inf, NaN, near overflow/underflow, close exponents),
+// bit for bit (any NaN counts as equal to any NaN).
 // Replay with the OMU_SEED printed in the output.
 #include <gtest/gtest.h>
 
@@ -26,23 +27,23 @@
 #define OMU_UNIT_FLESQ 6
 
 #if OMU_RAY_UNIT == OMU_UNIT_FADD
-#include "Vomu_ray_fadd.h"
-using V = Vomu_ray_fadd;
+#include "Vomu_fp_add.h"
+using V = Vomu_fp_add;
 #elif OMU_RAY_UNIT == OMU_UNIT_FMUL
-#include "Vomu_ray_fmul.h"
-using V = Vomu_ray_fmul;
+#include "Vomu_fp_mul.h"
+using V = Vomu_fp_mul;
 #elif OMU_RAY_UNIT == OMU_UNIT_FDIV
-#include "Vomu_ray_fdiv.h"
-using V = Vomu_ray_fdiv;
+#include "Vomu_fp_div.h"
+using V = Vomu_fp_div;
 #elif OMU_RAY_UNIT == OMU_UNIT_FSQRT
-#include "Vomu_ray_fsqrt.h"
-using V = Vomu_ray_fsqrt;
+#include "Vomu_fp_sqrt.h"
+using V = Vomu_fp_sqrt;
 #elif OMU_RAY_UNIT == OMU_UNIT_F2FIX
 #include "Vomu_ray_f2fix.h"
 using V = Vomu_ray_f2fix;
 #elif OMU_RAY_UNIT == OMU_UNIT_FLESQ
-#include "Vomu_ray_fle_sq.h"
-using V = Vomu_ray_fle_sq;
+#include "Vomu_fp_le_sq.h"
+using V = Vomu_fp_le_sq;
 #else
 #error "OMU_RAY_UNIT not set"
 #endif

@@ -1,10 +1,10 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// omu_ray_fmul: IEEE-754 binary32 multiplication y = a * b, round to nearest even,
+// omu_fp_mul: IEEE-754 binary32 multiplication y = a * b, round to nearest even,
 // combinational. NaN in, Inf * 0 -> NaN (0x7fc00000); Inf * x -> signed Inf; the exact
-// 48-bit mantissa product is rounded once (omu_ray_fround). As sf::mul in the C++ model.
-module omu_ray_fmul (
+// 48-bit mantissa product is rounded once (omu_fp_round). As sf::mul in the C++ model.
+module omu_fp_mul (
   input  logic [31:0] a_i,
   input  logic [31:0] b_i,
   output logic [31:0] y_o
@@ -33,7 +33,7 @@ module omu_ray_fmul (
              - 12'sd300;
   end
 
-  omu_ray_fround u_round (
+  omu_fp_round u_round (
     .sign_i (s),
     .q_i    (q),
     .w_i    ({16'b0, prod}),
@@ -52,4 +52,4 @@ module omu_ray_fmul (
     end
   end
 
-endmodule : omu_ray_fmul
+endmodule : omu_fp_mul

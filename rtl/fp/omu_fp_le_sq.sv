@@ -1,11 +1,11 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// omu_ray_fle_sq: le_o = (s <= m * m), exactly, for a float32 s >= 0 (+0, positive, +Inf;
+// omu_fp_le_sq: le_o = (s <= m * m), exactly, for a float32 s >= 0 (+0, positive, +Inf;
 // NaN gives 0) and a finite float32 m > 0. Combinational. This is OctoMap's max-range test
 // sqrt((double)s) <= (double)m with s = the float norm_sq of (p - origin): the double square
 // root of a float cannot round onto m unless s <= m * m (see docs/ray_caster.md).
-module omu_ray_fle_sq (
+module omu_fp_le_sq (
   input  logic [31:0] s_i,
   input  logic [31:0] m_i,
   output logic        le_o
@@ -56,4 +56,4 @@ module omu_ray_fle_sq (
     end
   end
 
-endmodule : omu_ray_fle_sq
+endmodule : omu_fp_le_sq

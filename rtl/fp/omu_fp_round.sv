@@ -1,15 +1,15 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// omu_ray_fround: rounds w_i * 2^q_i (sign sign_i) to IEEE-754 binary32, round to nearest
+// omu_fp_round: rounds w_i * 2^q_i (sign sign_i) to IEEE-754 binary32, round to nearest
 // even, with gradual underflow (subnormals) and overflow to Inf. Combinational. The one
-// rounding step of the ray caster's float units (omu_ray_fadd, _fmul, _fdiv, _fsqrt); the C++
+// rounding step of the ray caster's float units (omu_fp_add, _fmul, _fdiv, _fsqrt); the C++
 // model's sf::round_pack (harness/src/model/ray_model.cpp) is the same algorithm.
 //
 //   w_i == 0 gives a signed zero. The caller passes an exact value or one whose bits below
 //   the rounding position carry a sticky bit ("jamming"), which rounds the same.
 //   q_i is the weight of w_i[0]; its range in OMU is about [-420, 320].
-module omu_ray_fround (
+module omu_fp_round (
   input  logic               sign_i,
   input  logic signed [11:0] q_i,
   input  logic [63:0]        w_i,
@@ -68,4 +68,4 @@ module omu_ray_fround (
     end
   end
 
-endmodule : omu_ray_fround
+endmodule : omu_fp_round

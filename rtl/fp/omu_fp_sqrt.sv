@@ -1,9 +1,9 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// omu_ray_fsqrt: IEEE-754 binary32 square root, round to nearest even, sequential:
+// omu_fp_sqrt: IEEE-754 binary32 square root, round to nearest even, sequential:
 // digit-by-digit integer square root of the (normalized, exponent-even) mantissa shifted up
-// by 28 bits, one result bit per cycle (27 bits), then one rounding step (omu_ray_fround)
+// by 28 bits, one result bit per cycle (27 bits), then one rounding step (omu_fp_round)
 // with the remainder as sticky bit. As sf::sqrt in the C++ model. Equal to OctoMap's
 // (float)sqrt((double)x): double rounding is innocuous for sqrt (53 >= 2 * 24 + 2).
 // Special values: NaN and negative non-zero -> 0x7fc00000, +-0 -> +-0, +Inf -> +Inf.
@@ -13,7 +13,7 @@
 // step) for positive finite operands; special values are ready after the start_i edge.
 `include "omu_assert.svh"
 
-module omu_ray_fsqrt (
+module omu_fp_sqrt (
   input  logic        clk_i,
   input  logic        rst_ni,
   input  logic        start_i,
@@ -69,7 +69,7 @@ module omu_ray_fsqrt (
   assign rem_sh = {rem_q, x_q[53:52]};
   assign trial  = {3'b0, root_q, 2'b01};
 
-  omu_ray_fround u_round (
+  omu_fp_round u_round (
     .sign_i (1'b0),
     .q_i    (qexp_q),
     .w_i    ({36'b0, root_q, rem_q != '0}),
@@ -141,4 +141,4 @@ module omu_ray_fsqrt (
 
   `OMU_ASSERT(NoStartWhileBusy_A, !(start_i && busy_q))
 
-endmodule : omu_ray_fsqrt
+endmodule : omu_fp_sqrt

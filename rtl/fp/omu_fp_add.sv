@@ -1,13 +1,13 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// omu_ray_fadd: IEEE-754 binary32 addition y = a + b, round to nearest even, combinational.
+// omu_fp_add: IEEE-754 binary32 addition y = a + b, round to nearest even, combinational.
 // Subtraction is a + (b with its sign bit flipped). Special values as IEEE: NaN in -> NaN out
 // (always the quiet NaN 0x7fc00000), Inf + -Inf = NaN, x + (-x) = +0, -0 + -0 = -0.
 // Algorithm (as sf::add in harness/src/model/ray_model.cpp): order the operands by magnitude,
 // give both 26 guard bits, shift the smaller right by the exponent difference with the
-// shifted-out bits jammed into bit 0, add or subtract, round once (omu_ray_fround).
-module omu_ray_fadd (
+// shifted-out bits jammed into bit 0, add or subtract, round once (omu_fp_round).
+module omu_fp_add (
   input  logic [31:0] a_i,
   input  logic [31:0] b_i,
   output logic [31:0] y_o
@@ -52,7 +52,7 @@ module omu_ray_fadd (
     q   = $signed({4'b0, (eb != '0) ? eb : 8'd1}) - 12'sd150 - 12'sd26;
   end
 
-  omu_ray_fround u_round (
+  omu_fp_round u_round (
     .sign_i (op_big[31]),
     .q_i    (q),
     .w_i    (sum),
@@ -75,4 +75,4 @@ module omu_ray_fadd (
     end
   end
 
-endmodule : omu_ray_fadd
+endmodule : omu_fp_add

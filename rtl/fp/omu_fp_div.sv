@@ -1,9 +1,9 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// omu_ray_fdiv: IEEE-754 binary32 division y = a / b, round to nearest even, sequential:
+// omu_fp_div: IEEE-754 binary32 division y = a / b, round to nearest even, sequential:
 // restoring division, one quotient bit per cycle (27 bits: 24 + guard + 2), then one rounding
-// step (omu_ray_fround) with the remainder as sticky bit. As sf::div in the C++ model.
+// step (omu_fp_round) with the remainder as sticky bit. As sf::div in the C++ model.
 // Special values (NaN, 0/0, Inf/Inf -> 0x7fc00000; x/0, Inf/x -> Inf; 0/x, x/Inf -> 0) and
 // subnormal operands (normalized first) are handled.
 //
@@ -13,7 +13,7 @@
 // values are ready after the start_i edge (busy_o stays low).
 `include "omu_assert.svh"
 
-module omu_ray_fdiv (
+module omu_fp_div (
   input  logic        clk_i,
   input  logic        rst_ni,
   input  logic        start_i,
@@ -76,7 +76,7 @@ module omu_ray_fdiv (
 
   assign bit_q = rem_q >= {1'b0, div_q};
 
-  omu_ray_fround u_round (
+  omu_fp_round u_round (
     .sign_i (sign_q),
     .q_i    (qexp_q),
     .w_i    ({36'b0, quo_q, rem_q != '0}),
@@ -146,4 +146,4 @@ module omu_ray_fdiv (
 
   `OMU_ASSERT(NoStartWhileBusy_A, !(start_i && busy_q))
 
-endmodule : omu_ray_fdiv
+endmodule : omu_fp_div
