@@ -3,6 +3,7 @@
 // Paths are relative to the repository root. Packages first.
 +incdir+rtl
 rtl/omu_pkg.sv
+rtl/fp/omu_fp_pkg.sv
 rtl/reg/omu_reg_pkg.sv
 rtl/sram/omu_sram_1rw_synth.sv
 rtl/sram/omu_sram_1rw_macro.sv

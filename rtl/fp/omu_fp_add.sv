@@ -3,7 +3,7 @@
 //
 // omu_fp_add: IEEE-754 binary32 addition y = a + b, round to nearest even, combinational.
 // Subtraction is a + (b with its sign bit flipped). Special values as IEEE: NaN in -> NaN out
-// (always the quiet NaN 0x7fc00000), Inf + -Inf = NaN, x + (-x) = +0, -0 + -0 = -0.
+// (always the quiet NaN omu_fp_pkg::QNaN), Inf + -Inf = NaN, x + (-x) = +0, -0 + -0 = -0.
 // Algorithm (as sf::add in harness/src/model/ray_model.cpp): order the operands by magnitude,
 // give both 26 guard bits, shift the smaller right by the exponent difference with the
 // shifted-out bits jammed into bit 0, add or subtract, round once (omu_fp_round).
@@ -13,12 +13,10 @@ module omu_fp_add (
   output logic [31:0] y_o
 );
 
-  localparam logic [31:0] QNaN = 32'h7fc00000;
-
   logic        a_nan, b_nan, a_inf, b_inf, a_zero, b_zero, swap;
   logic [31:0] op_big, op_small;
-  logic [7:0]  eb, es;
-  logic [23:0] mb, ms;
+  logic [7:0]  eb, es;        // omu_fp_pkg::exp_eff of op_big, op_small
+  logic [23:0] mb, ms;        // omu_fp_pkg::sig of op_big, op_small
   logic [8:0]  diff;          // exponent difference, 0..253
   logic [63:0] wb, ws, ws_j;  // 26 guard bits
   logic [63:0] sum;
@@ -26,30 +24,30 @@ module omu_fp_add (
   logic [31:0] rounded;
 
   always_comb begin
-    a_nan  = (a_i[30:23] == 8'hff) && (a_i[22:0] != '0);
-    b_nan  = (b_i[30:23] == 8'hff) && (b_i[22:0] != '0);
-    a_inf  = (a_i[30:0] == 31'h7f800000);
-    b_inf  = (b_i[30:0] == 31'h7f800000);
-    a_zero = (a_i[30:0] == '0);
-    b_zero = (b_i[30:0] == '0);
-    swap   = a_i[30:0] < b_i[30:0];
-    op_big    = swap ? b_i : a_i;
-    op_small  = swap ? a_i : b_i;
-    eb     = op_big[30:23];
-    es     = op_small[30:23];
-    mb     = {eb != '0, op_big[22:0]};
-    ms     = {es != '0, op_small[22:0]};
-    // Unbiased weights of the mantissa LSBs: (e ? e : 1) - 150; only the difference matters.
-    diff   = {1'b0, (eb != '0) ? eb : 8'd1} - {1'b0, (es != '0) ? es : 8'd1};
-    wb     = {14'b0, mb, 26'b0};
-    ws     = {14'b0, ms, 26'b0};
+    a_nan    = omu_fp_pkg::is_nan(a_i);
+    b_nan    = omu_fp_pkg::is_nan(b_i);
+    a_inf    = omu_fp_pkg::is_inf(a_i);
+    b_inf    = omu_fp_pkg::is_inf(b_i);
+    a_zero   = omu_fp_pkg::is_zero(a_i);
+    b_zero   = omu_fp_pkg::is_zero(b_i);
+    swap     = a_i[30:0] < b_i[30:0];
+    op_big   = swap ? b_i : a_i;
+    op_small = swap ? a_i : b_i;
+    // Weights of the significand LSBs: 2^(e - 150); only the difference matters.
+    eb       = omu_fp_pkg::exp_eff(op_big);
+    es       = omu_fp_pkg::exp_eff(op_small);
+    mb       = omu_fp_pkg::sig(op_big);
+    ms       = omu_fp_pkg::sig(op_small);
+    diff     = {1'b0, eb} - {1'b0, es};
+    wb       = {14'b0, mb, 26'b0};
+    ws       = {14'b0, ms, 26'b0};
     if (diff >= 9'd64) begin
       ws_j = {63'b0, ws != '0};
     end else begin
       ws_j = (ws >> diff[5:0]) | {63'b0, (ws << (7'd64 - {1'b0, diff[5:0]})) != '0};
     end
     sum = (op_big[31] == op_small[31]) ? wb + ws_j : wb - ws_j;
-    q   = $signed({4'b0, (eb != '0) ? eb : 8'd1}) - 12'sd150 - 12'sd26;
+    q   = $signed({4'b0, eb}) - 12'sd150 - 12'sd26;
   end
 
   omu_fp_round u_round (
@@ -61,7 +59,7 @@ module omu_fp_add (
 
   always_comb begin
     if (a_nan || b_nan || (a_inf && b_inf && (a_i[31] != b_i[31]))) begin
-      y_o = QNaN;
+      y_o = omu_fp_pkg::QNaN;
     end else if (a_inf) begin
       y_o = a_i;
     end else if (b_inf) begin

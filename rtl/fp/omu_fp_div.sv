@@ -4,8 +4,8 @@
 // omu_fp_div: IEEE-754 binary32 division y = a / b, round to nearest even, sequential:
 // restoring division, one quotient bit per cycle (27 bits: 24 + guard + 2), then one rounding
 // step (omu_fp_round) with the remainder as sticky bit. As sf::div in the C++ model.
-// Special values (NaN, 0/0, Inf/Inf -> 0x7fc00000; x/0, Inf/x -> Inf; 0/x, x/Inf -> 0) and
-// subnormal operands (normalized first) are handled.
+// Special values (NaN, 0/0, Inf/Inf -> omu_fp_pkg::QNaN; x/0, Inf/x -> Inf; 0/x, x/Inf -> 0)
+// and subnormal operands (normalized first, omu_fp_pkg::normalize) are handled.
 //
 // Handshake: start_i (one cycle, while !busy_o) loads a_i/b_i; busy_o stays high until the
 // result is in y_o, which then holds until the next start_i. busy_o is high for 28 cycles
@@ -23,43 +23,22 @@ module omu_fp_div (
   output logic [31:0] y_o
 );
 
-  localparam logic [31:0] QNaN = 32'h7fc00000;
   localparam int unsigned QuoBits = 27;
 
   // Operand decode (combinational, from the inputs at start_i)
-  logic        s, a_nan, b_nan, a_inf, b_inf, a_zero, b_zero;
-  logic [23:0] ma, mb;
-  logic [4:0]  lza, lzb;
-  logic signed [11:0] qa, qb;
+  logic              s, a_nan, b_nan, a_inf, b_inf, a_zero, b_zero;
+  omu_fp_pkg::norm_t na, nb;
 
   always_comb begin
     s      = a_i[31] ^ b_i[31];
-    a_nan  = (a_i[30:23] == 8'hff) && (a_i[22:0] != '0);
-    b_nan  = (b_i[30:23] == 8'hff) && (b_i[22:0] != '0);
-    a_inf  = (a_i[30:0] == 31'h7f800000);
-    b_inf  = (b_i[30:0] == 31'h7f800000);
-    a_zero = (a_i[30:0] == '0);
-    b_zero = (b_i[30:0] == '0);
-    lza = '0;
-    lzb = '0;
-    for (int k = 0; k < 23; k++) begin
-      if (a_i[k]) lza = 5'(22 - k);  // leading zeros of a subnormal fraction, minus 1
-      if (b_i[k]) lzb = 5'(22 - k);
-    end
-    if (a_i[30:23] != '0) begin
-      ma = {1'b1, a_i[22:0]};
-      qa = $signed({4'b0, a_i[30:23]}) - 12'sd150;
-    end else begin
-      ma = {a_i[22:0], 1'b0} << lza;
-      qa = -12'sd150 - $signed({7'b0, lza});
-    end
-    if (b_i[30:23] != '0) begin
-      mb = {1'b1, b_i[22:0]};
-      qb = $signed({4'b0, b_i[30:23]}) - 12'sd150;
-    end else begin
-      mb = {b_i[22:0], 1'b0} << lzb;
-      qb = -12'sd150 - $signed({7'b0, lzb});
-    end
+    a_nan  = omu_fp_pkg::is_nan(a_i);
+    b_nan  = omu_fp_pkg::is_nan(b_i);
+    a_inf  = omu_fp_pkg::is_inf(a_i);
+    b_inf  = omu_fp_pkg::is_inf(b_i);
+    a_zero = omu_fp_pkg::is_zero(a_i);
+    b_zero = omu_fp_pkg::is_zero(b_i);
+    na     = omu_fp_pkg::normalize(a_i);
+    nb     = omu_fp_pkg::normalize(b_i);
   end
 
   // Iteration state
@@ -95,7 +74,7 @@ module omu_fp_div (
     if (start_i) begin
       sign_d = s;
       if (a_nan || b_nan || (a_inf && b_inf) || (a_zero && b_zero)) begin
-        y_d = QNaN;
+        y_d = omu_fp_pkg::QNaN;
       end else if (a_inf || b_zero) begin
         y_d = {s, 31'h7f800000};
       end else if (b_inf || a_zero) begin
@@ -103,10 +82,10 @@ module omu_fp_div (
       end else begin
         busy_d = 1'b1;
         cnt_d  = 5'(QuoBits);
-        rem_d  = {1'b0, ma};
-        div_d  = mb;
+        rem_d  = {1'b0, na.sig};
+        div_d  = nb.sig;
         quo_d  = '0;
-        qexp_d = qa - qb - 12'sd27;
+        qexp_d = na.q - nb.q - 12'sd27;
       end
     end else if (busy_q) begin
       if (cnt_q != '0) begin

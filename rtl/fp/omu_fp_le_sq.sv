@@ -11,43 +11,24 @@ module omu_fp_le_sq (
   output logic        le_o
 );
 
-  logic [4:0]  lzs, lzm;
-  logic [23:0] ms, mm;
-  logic signed [11:0] qs, qm, q2, qs48;
-  logic [47:0] m2, s48;
+  omu_fp_pkg::norm_t  ns, nm;
+  logic signed [11:0] q2, qs48;
+  logic [47:0]        m2, s48;
 
   always_comb begin
-    lzs = '0;
-    lzm = '0;
-    for (int k = 0; k < 23; k++) begin
-      if (s_i[k]) lzs = 5'(22 - k);
-      if (m_i[k]) lzm = 5'(22 - k);
-    end
-    if (s_i[30:23] != '0) begin
-      ms = {1'b1, s_i[22:0]};
-      qs = $signed({4'b0, s_i[30:23]}) - 12'sd150;
-    end else begin
-      ms = {s_i[22:0], 1'b0} << lzs;
-      qs = -12'sd150 - $signed({7'b0, lzs});
-    end
-    if (m_i[30:23] != '0) begin
-      mm = {1'b1, m_i[22:0]};
-      qm = $signed({4'b0, m_i[30:23]}) - 12'sd150;
-    end else begin
-      mm = {m_i[22:0], 1'b0} << lzm;
-      qm = -12'sd150 - $signed({7'b0, lzm});
-    end
-    m2 = mm * mm;          // [2^46, 2^48)
-    q2 = qm <<< 1;
+    ns = omu_fp_pkg::normalize(s_i);
+    nm = omu_fp_pkg::normalize(m_i);
+    m2 = nm.sig * nm.sig;  // [2^46, 2^48)
+    q2 = nm.q <<< 1;
     if (!m2[47]) begin
       m2 = m2 << 1;
       q2 = q2 - 12'sd1;
     end
-    s48  = {ms, 24'b0};
-    qs48 = qs - 12'sd24;
-    if (s_i[30:23] == 8'hff) begin
+    s48  = {ns.sig, 24'b0};
+    qs48 = ns.q - 12'sd24;
+    if (omu_fp_pkg::is_inf_or_nan(s_i)) begin
       le_o = 1'b0;         // +Inf, NaN
-    end else if (s_i[30:0] == '0) begin
+    end else if (omu_fp_pkg::is_zero(s_i)) begin
       le_o = 1'b1;
     end else if (qs48 != q2) begin
       le_o = qs48 < q2;

@@ -3,8 +3,8 @@
 //
 // omu_fp_round: rounds w_i * 2^q_i (sign sign_i) to IEEE-754 binary32, round to nearest
 // even, with gradual underflow (subnormals) and overflow to Inf. Combinational. The one
-// rounding step of the ray caster's float units (omu_fp_add, _fmul, _fdiv, _fsqrt); the C++
-// model's sf::round_pack (harness/src/model/ray_model.cpp) is the same algorithm.
+// rounding step of the float units (omu_fp_add, _mul, _div, _sqrt); the C++ model's
+// sf::round_pack (harness/src/model/ray_model.cpp) is the same algorithm.
 //
 //   w_i == 0 gives a signed zero. The caller passes an exact value or one whose bits below
 //   the rounding position carry a sticky bit ("jamming"), which rounds the same.

@@ -6,7 +6,7 @@
 // by 28 bits, one result bit per cycle (27 bits), then one rounding step (omu_fp_round)
 // with the remainder as sticky bit. As sf::sqrt in the C++ model. Equal to OctoMap's
 // (float)sqrt((double)x): double rounding is innocuous for sqrt (53 >= 2 * 24 + 2).
-// Special values: NaN and negative non-zero -> 0x7fc00000, +-0 -> +-0, +Inf -> +Inf.
+// Special values: NaN and negative non-zero -> omu_fp_pkg::QNaN, +-0 -> +-0, +Inf -> +Inf.
 //
 // Handshake: start_i (one cycle, while !busy_o) loads a_i; busy_o stays high until the result
 // is in y_o, which then holds until the next start_i: 28 cycles (27 root bits, 1 rounding
@@ -22,37 +22,24 @@ module omu_fp_sqrt (
   output logic [31:0] y_o
 );
 
-  localparam logic [31:0] QNaN = 32'h7fc00000;
   localparam int unsigned RootBits = 27;
 
-  logic        a_nan, a_inf, a_zero;
-  logic [4:0]  lz;
-  logic [23:0] m;
-  logic signed [11:0] q;
-  logic [24:0] m_even;       // mantissa with the exponent made even
+  logic               a_nan, a_inf, a_zero;
+  omu_fp_pkg::norm_t  na;
+  logic [24:0]        m_even;       // significand with the exponent made even
   logic signed [11:0] q_even;
 
   always_comb begin
-    a_nan  = (a_i[30:23] == 8'hff) && (a_i[22:0] != '0);
-    a_inf  = (a_i[30:0] == 31'h7f800000);
-    a_zero = (a_i[30:0] == '0);
-    lz = '0;
-    for (int k = 0; k < 23; k++) begin
-      if (a_i[k]) lz = 5'(22 - k);
-    end
-    if (a_i[30:23] != '0) begin
-      m = {1'b1, a_i[22:0]};
-      q = $signed({4'b0, a_i[30:23]}) - 12'sd150;
+    a_nan  = omu_fp_pkg::is_nan(a_i);
+    a_inf  = omu_fp_pkg::is_inf(a_i);
+    a_zero = omu_fp_pkg::is_zero(a_i);
+    na     = omu_fp_pkg::normalize(a_i);
+    if (na.q[0]) begin
+      m_even = {na.sig, 1'b0};
+      q_even = na.q - 12'sd1;
     end else begin
-      m = {a_i[22:0], 1'b0} << lz;
-      q = -12'sd150 - $signed({7'b0, lz});
-    end
-    if (q[0]) begin
-      m_even = {m, 1'b0};
-      q_even = q - 12'sd1;
-    end else begin
-      m_even = {1'b0, m};
-      q_even = q;
+      m_even = {1'b0, na.sig};
+      q_even = na.q;
     end
   end
 
@@ -86,7 +73,7 @@ module omu_fp_sqrt (
     y_d    = y_q;
     if (start_i) begin
       if (a_nan || (a_i[31] && !a_zero)) begin
-        y_d = QNaN;
+        y_d = omu_fp_pkg::QNaN;
       end else if (a_zero || a_inf) begin
         y_d = a_i;
       end else begin

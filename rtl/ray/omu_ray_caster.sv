@@ -179,7 +179,7 @@ module omu_ray_caster #(
   );
 
   // NaN, a sign bit (m <= 0 incl. -0), +0 and +Inf: no limit
-  assign no_limit = (mr_q[30:23] == 8'hff) || mr_q[31] || (mr_q[30:0] == '0);
+  assign no_limit = omu_fp_pkg::is_inf_or_nan(mr_q) || mr_q[31] || omu_fp_pkg::is_zero(mr_q);
 
   // ---------------------------------------------------------------------------------------------
   // Fixed-point conversion: the origin in FeCheck, the end in FeEnd
@@ -202,8 +202,10 @@ module omu_ray_caster #(
     );
   end : gen_fix
 
-  assign nan_in = (end_q[30:23] == 8'hff) || (end_q[62:55] == 8'hff) || (end_q[94:87] == 8'hff) ||
-                  (org_q[30:23] == 8'hff) || (org_q[62:55] == 8'hff) || (org_q[94:87] == 8'hff);
+  assign nan_in = omu_fp_pkg::is_inf_or_nan(end_q[31:0])  || omu_fp_pkg::is_inf_or_nan(end_q[63:32]) ||
+                  omu_fp_pkg::is_inf_or_nan(end_q[95:64]) ||
+                  omu_fp_pkg::is_inf_or_nan(org_q[31:0])  || omu_fp_pkg::is_inf_or_nan(org_q[63:32]) ||
+                  omu_fp_pkg::is_inf_or_nan(org_q[95:64]);
 
   // DDA set-up from the end point's fixed-point value (FeEnd)
   logic [3*(FixW+1)-1:0] dfix;       // end - origin, axis i at [(FixW+1)*i +: FixW+1]

@@ -23,7 +23,6 @@ module omu_ray_f2fix #(
   localparam int unsigned XW = 48 + K;
   localparam logic [XW-1:0] Lim = XW'(1) << (15 + FracW);  // 32768 voxels, in fixed point
 
-  logic [7:0]  ec, es;
   logic [47:0] prod;
   logic signed [11:0] k;   // value * 2^FracW = prod * 2^k
   logic signed [11:0] r;   // right shift of prod << K
@@ -31,13 +30,11 @@ module omu_ray_f2fix #(
   logic        sticky, finite, neg;
 
   always_comb begin
-    ec     = c_i[30:23];
-    es     = scale_i[30:23];
-    finite = (ec != 8'hff) && (es != 8'hff);
+    finite = omu_fp_pkg::is_finite(c_i) && omu_fp_pkg::is_finite(scale_i);
     neg    = c_i[31] ^ scale_i[31];
-    prod   = {ec != '0, c_i[22:0]} * {es != '0, scale_i[22:0]};
-    k      = $signed({4'b0, (ec != '0) ? ec : 8'd1}) + $signed({4'b0, (es != '0) ? es : 8'd1})
-             - 12'sd300 + 12'(FracW);
+    prod   = omu_fp_pkg::sig(c_i) * omu_fp_pkg::sig(scale_i);
+    k      = $signed({4'b0, omu_fp_pkg::exp_eff(c_i)}) +
+             $signed({4'b0, omu_fp_pkg::exp_eff(scale_i)}) - 12'sd300 + 12'(FracW);
     r      = 12'(K) - k;
     x      = {prod, K'(0)};
     q      = '0;

@@ -37,7 +37,7 @@ Unp normalize(Unp u) {
 
 int msb64(uint64_t w) { return 63 - __builtin_clzll(w); }
 
-// w * 2^q rounded to binary32 (RNE), sign s. w != 0, w < 2^64. The RTL's omu_ray_fround.
+// w * 2^q rounded to binary32 (RNE), sign s. w != 0, w < 2^64. The RTL's omu_fp_round.
 uint32_t round_pack(bool s, int q, uint64_t w) {
   const int p = q + msb64(w);
   const int lsb = std::max(p - 23, -149);

@@ -48,8 +48,8 @@ inline float f32_from_bits(uint32_t u) {
 }
 
 // IEEE-754 binary32 arithmetic, round to nearest even, subnormals and special values handled,
-// on bit patterns. The same algorithms as the RTL units (rtl/fp/omu_ray_fadd.sv, _fmul.sv,
-// _fdiv.sv, _fsqrt.sv); any NaN result is the quiet NaN 0x7fc00000.
+// on bit patterns. The same algorithms as the RTL units (rtl/fp/omu_fp_add.sv, _mul.sv,
+// _div.sv, _sqrt.sv); any NaN result is the quiet NaN 0x7fc00000 (omu_fp_pkg::QNaN).
 namespace sf {
 constexpr uint32_t kQNaN = 0x7fc00000u;
 constexpr uint32_t kInf = 0x7f800000u;
