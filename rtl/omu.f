@@ -23,4 +23,6 @@ rtl/reg/omu_regs.sv
 rtl/pe/omu_prune_stack.sv
 rtl/pe/omu_pe.sv
 rtl/core/omu_core.sv
+rtl/core/omu_cmd_dispatch.sv
+rtl/core/omu_status.sv
 rtl/omu_top.sv

@@ -76,6 +76,54 @@ package omu_pkg;
   localparam int unsigned PeReqW = 2 + 1 + 3 * KeyW;                  // 51
   localparam int unsigned PeRspW = 2 + 2 + DepthW + LogOddsW + WordW;  // 89
 
+  // Host command FIFO entry (omu_cmd_dispatch): a kind and a 96-bit payload whose layout
+  // depends on the kind. Payload bits a kind does not use are 0.
+  localparam logic [2:0] CmdPoint = 3'd0;  // a point for the ray caster
+  localparam logic [2:0] CmdVoxel = 3'd1;  // a direct voxel update
+  localparam logic [2:0] CmdQuery = 3'd2;  // a voxel query
+  localparam logic [2:0] CmdRead  = 3'd3;  // a node-word readback
+  localparam logic [2:0] CmdClear = 3'd4;  // clear the map (no payload)
+
+  typedef struct packed {
+    logic [31:0] z;  // float32 bit patterns, metres, world frame
+    logic [31:0] y;
+    logic [31:0] x;
+  } cmd_point_t;
+
+  typedef struct packed {
+    logic [46:0] zero;
+    logic        hit;  // 1 = occupied (hit), 0 = free (miss)
+    key_t        key;
+  } cmd_voxel_t;
+
+  typedef struct packed {
+    logic [47:0] zero;
+    key_t        key;
+  } cmd_query_t;
+
+  typedef struct packed {
+    logic [57:0] zero;
+    logic [2:0]  pe;
+    logic [2:0]  bank;
+    logic [31:0] row;
+  } cmd_read_t;
+
+  typedef union packed {
+    cmd_point_t point;
+    cmd_voxel_t voxel;
+    cmd_query_t query;
+    cmd_read_t  read;
+  } cmd_payload_t;
+
+  typedef struct packed {
+    logic [2:0]   kind;  // Cmd*
+    cmd_payload_t payload;
+  } cmd_t;
+
+  // $bits(cmd_t) as a plain number, for the FIFO width (see PeReqW); checked by
+  // omu_cmd_dispatch.
+  localparam int unsigned CmdW = 3 + 96;
+
   // Event kinds reported to the simulation event log (omu_pe_event DPI call).
   localparam int EvPrune  = 0;
   localparam int EvExpand = 1;

@@ -120,9 +120,11 @@ def top_view(top="TOP.omu_top"):
         (BIN, t + "s_axil_rvalid"), (BIN, t + "s_axil_rready"), (HEX, t + "s_axil_rdata[31:0]"),
         (DEC, t + "s_axil_rresp[1:0]"),
         ("-command FIFO (kinds: 0 point, 1 voxel, 2 query, 3 read, 4 clear) and dispatcher", None),
-        (BIN, t + "cmd_in_valid"), (BIN, t + "cmd_in_ready"), (DEC, t + "cmd_count[3:0]"),
-        (BIN, t + "cmd_out_valid"), (BIN, t + "cmd_out_ready"), (DEC, t + "head_kind[2:0]"),
-        (BIN, t + "head_to_core"), (BIN, t + "scan_open_q"), (BIN, t + "idle"),
+        (BIN, t + "u_dispatch.cmd_in_valid"), (BIN, t + "u_dispatch.cmd_in_ready"),
+        (DEC, t + "cmd_count[3:0]"),
+        (BIN, t + "u_dispatch.cmd_out_valid"), (BIN, t + "u_dispatch.cmd_out_ready"),
+        (DEC, t + "u_dispatch.head.kind[2:0]"),
+        (BIN, t + "u_dispatch.head_to_core"), (BIN, t + "u_status.scan_open_q"), (BIN, t + "idle"),
         ("-ray caster: one voxel per cycle", None),
         (BIN, t + "rc_pt_valid"), (BIN, t + "rc_pt_ready"), (BIN, t + "rc_idle"),
         (BIN, t + "rc_vox_valid"), (BIN, t + "rc_vox_ready"), (BIN, t + "rc_vox_hit"),
@@ -135,7 +137,7 @@ def top_view(top="TOP.omu_top"):
         (BIN, t + "u_core.q_in_valid[7:0]"), (BIN, t + "u_core.q_in_ready[7:0]"),
         (BIN, t + "u_core.pe_idle[7:0]"), (BIN, t + "u_core.pe_rsp_valid[7:0]"),
         (BIN, t + "core_idle"), (BIN, t + "core_rsp_valid"),
-        (DEC, t + "cycles_q[63:0]"),
+        (DEC, t + "u_status.cycles_q[63:0]"),
     ]
     return v
 
