@@ -6,8 +6,7 @@
 # docs/integration.md ("Timing constraints"); adjust them to the library and the SoC.
 # Checked with OpenSTA 2.0.17 (Debian 12) on the generic netlist of make synth over a
 # unit-delay library: constraints/check/run_sta.sh (reads cleanly, every endpoint but the
-# two constant outputs constrained, no path from rst_ni, recovery/removal checked on the
-# soft-reset net).
+# two constant outputs constrained, no path from rst_ni).
 #
 # Assumptions
 #   A1 Clock: one clock, clk_i, 1 GHz (period 1.000 ns), as the OMU paper (12 nm, 0.8 V,
@@ -26,14 +25,11 @@
 #      from the synchronizer; when OMU is hardened on its own, replace the false path by the
 #      input delay given at the end of this file, so recovery/removal are checked at the
 #      OMU boundary.
-#   A4 The datapath reset dp_rst_n = rst_ni & ~soft_rst_q (omu_top) is NOT a false path.
-#      CTRL.soft_reset gives a one-cycle pulse from the flop soft_rst_q (clocked by clk_i), so
-#      its assertion and release are synchronous: the paths soft_rst_q -> AND -> CLR pins of
-#      the datapath flops get recovery and removal checks (on by default in STA tools) and
-#      must meet them in one cycle. The net fans out to most flops of OMU: let the tool build
-#      a buffer tree (or a reset tree in CTS); before CTS it may be declared ideal (command
-#      at the end, commented). The AND gate must stay glitch-free: both inputs are flops or
-#      the synchronized reset, so it is; do not let synthesis merge other logic into it.
+#   A4 The soft reset (CTRL.soft_reset) is a synchronous clear, not a reset: the register
+#      file's one-cycle pulse (a flop in omu_regs) drives the clr_i inputs of the datapath
+#      blocks as ordinary logic, timed like any other path (setup/hold, one cycle). It fans
+#      out to most flops of OMU: let the tool buffer it. rst_ni is the only signal on
+#      asynchronous reset pins.
 #   A5 SRAM macros (omu_sram_1rw behind the wrapper, e.g. rtl/sram/examples/
 #      omu_sram_1rw_asic.sv): their timing comes from the macro's liberty model, no SDC
 #      needed. Budget assumed for the estimate in docs/synthesis.md: clock-to-Q (access time)
@@ -78,9 +74,7 @@ set_output_delay -clock clk_i -min $OMU_OUT_MIN $omu_axi_out
 # removes every path from the port.
 set_input_delay -clock clk_i 0.000 [get_ports rst_ni]
 set_false_path -from [get_ports rst_ni]
-# A4: nothing to add for dp_rst_n: the paths from soft_rst_q stay timed (recovery/removal).
-# Optional before CTS (Design Compiler / Genus syntax; the net name depends on the tool):
-#   set_ideal_network -no_propagate [get_nets -hierarchical dp_rst_n]
+# A4: nothing to add: the soft-reset clear is synchronous logic, timed by the clock above.
 
 # --- A7 drive and load (library specific; example names) --------------------------------
 # set_driving_cell -lib_cell BUFFD4 [remove_from_collection [all_inputs] [get_ports clk_i]]

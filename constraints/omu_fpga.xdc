@@ -36,11 +36,10 @@
 #      not timed (false path from the port below). In a full design, where the synchronizer
 #      is a flop in the same clock, leave its output timed: Vivado then checks recovery and
 #      removal at every CLR pin of OMU.
-#   F4 dp_rst_n (omu_top: rst_ni & ~soft_rst_q, the CTRL.soft_reset pulse) is timed, not
-#      false-pathed: the pulse comes from a flop clocked by clk_i, so its release is a
-#      synchronous recovery/removal path (Vivado checks it by default). It has a large
-#      fanout (most flops of OMU); Vivado replicates/buffers it; if it limits timing, add
-#      a BUFG on it (set_property CLOCK_BUFFER_TYPE BUFG [get_nets ...]) or register it.
+#   F4 The soft reset (CTRL.soft_reset) is a synchronous clear (clr_i of the datapath blocks,
+#      driven by a flop of omu_regs), an ordinary timed path; rst_ni is the only signal on
+#      CLR/PRE pins. It has a large fanout (most flops of OMU); Vivado replicates/buffers
+#      it.
 #   F5 Block RAM: the SRAM model (rtl/sram/omu_sram_1rw_synth.sv) infers RAMB36E1 with the
 #      output latch only (no DO_REG, read latency 1, as the wrapper requires), so clock-to-out
 #      is the slower one (~2.2 ns at -1). No constraints are needed for it.
@@ -70,4 +69,4 @@ set_output_delay -clock clk_i -min 0.000 $omu_axi_out
 # every path from the port.
 set_input_delay -clock clk_i 0.000 [get_ports rst_ni]
 set_false_path -from [get_ports rst_ni]
-# F4: nothing for dp_rst_n; it stays timed.
+# F4: nothing for the soft-reset clear; it is synchronous logic and stays timed.

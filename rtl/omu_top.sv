@@ -23,9 +23,12 @@
 // dedup, occupied wins) slots in between the ray caster and the scheduler, delimited by
 // CTRL.begin_scan / CTRL.end_scan, which this version only records (STATUS.scan_open).
 //
-// Soft reset (CTRL.soft_reset): a one-cycle reset of the datapath (command FIFO, ray caster,
-// scheduler, queues, PEs: the map is emptied, the PE counters restart). The register file,
-// its configuration and the global counters are kept.
+// Soft reset (CTRL.soft_reset): a synchronous clear of the datapath (command FIFO, ray caster,
+// scheduler, queues, PEs: the map is emptied, the PE counters restart), driven by the
+// register file's one-cycle pulse, so the datapath is in its reset state from the edge after
+// that pulse on (where an asynchronous reset from that pulse would have put it too). The
+// register file, its configuration and the global counters (omu_status) are kept. rst_ni is
+// the only asynchronous reset.
 `include "omu_assert.svh"
 
 module omu_top #(
@@ -95,15 +98,9 @@ module omu_top #(
     .hw2reg_i (hw2reg)
   );
 
-  // ---------------------------------------------------------------------------------------
-  // Soft reset of the datapath: a registered pulse, so the reset net is glitch-free.
-  // ---------------------------------------------------------------------------------------
-  logic soft_rst_q, dp_rst_n;
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) soft_rst_q <= 1'b0;
-    else         soft_rst_q <= reg2hw.ctrl.soft_reset;
-  end
-  assign dp_rst_n = rst_ni & ~soft_rst_q;
+  // Soft reset: the synchronous clear of the datapath blocks (a flop output of omu_regs).
+  logic dp_clr;
+  assign dp_clr = reg2hw.ctrl.soft_reset;
 
   // ---------------------------------------------------------------------------------------
   // Command FIFO and dispatcher
@@ -128,7 +125,8 @@ module omu_top #(
     .CmdDepth(CmdDepth)
   ) u_dispatch (
     .clk_i,
-    .rst_ni           (dp_rst_n),
+    .rst_ni,
+    .clr_i            (dp_clr),
     .point_i          (reg2hw.point_z),
     .point_ready_o    (hw2reg.point_z.ready),
     .vox_i            (reg2hw.vox_z),
@@ -169,7 +167,8 @@ module omu_top #(
     .FracW(RayFracW)
   ) u_ray (
     .clk_i,
-    .rst_ni          (dp_rst_n),
+    .rst_ni,
+    .clr_i           (dp_clr),
     .cfg_scale_i     (reg2hw.res_scale.value),
     .cfg_origin_x_i  (reg2hw.origin_x.value),
     .cfg_origin_y_i  (reg2hw.origin_y.value),
@@ -207,7 +206,8 @@ module omu_top #(
     .CntW(CntW)
   ) u_core (
     .clk_i,
-    .rst_ni           (dp_rst_n),
+    .rst_ni,
+    .clr_i            (dp_clr),
     .cfg_hit_i        (reg2hw.hit.value),
     .cfg_miss_i       (reg2hw.miss.value),
     .cfg_clamp_min_i  (reg2hw.clamp_min.value),

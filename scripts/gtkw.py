@@ -110,7 +110,7 @@ def top_view(top="TOP.omu_top"):
         ("-omu_top", None),
         (BIN, "TOP.clk_i"),
         (BIN, t + "rst_ni"),
-        (BIN, t + "dp_rst_n"),
+        (BIN, t + "dp_clr"),
         ("-AXI4-Lite (docs/registers.md)", None),
         (BIN, t + "s_axil_awvalid"), (BIN, t + "s_axil_awready"), (HEX, t + "s_axil_awaddr[11:0]"),
         (BIN, t + "s_axil_wvalid"), (BIN, t + "s_axil_wready"), (HEX, t + "s_axil_wdata[31:0]"),

@@ -21,6 +21,9 @@
 // (QUERY_RESULT, RB_DATA); its done flag is cleared when the next command of that kind is
 // pushed.
 //
+// clr_i (soft reset) is a synchronous clear: the FIFO, a queued clear and the results return
+// to their reset state at the next edge; a push taken in that cycle is dropped.
+//
 // Ports (a transfer is valid & ready at a rising edge of clk_i)
 //   point_i/vox_i/query_i/rb_i   push registers: .valid holds until the matching *_ready_o
 //   clear_map_i                  CTRL.clear_map, a one-cycle pulse
@@ -39,6 +42,7 @@ module omu_cmd_dispatch #(
 ) (
   input  logic                         clk_i,
   input  logic                         rst_ni,
+  input  logic                         clr_i,
 
   // Host commands (register file)
   input  omu_reg_pkg::point_z_reg2hw_t point_i,
@@ -155,6 +159,8 @@ module omu_cmd_dispatch #(
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       clear_pending_q <= 1'b0;
+    end else if (clr_i) begin
+      clear_pending_q <= 1'b0;
     end else if (clear_map_i) begin
       clear_pending_q <= 1'b1;
     end else if (clear_pending_q && cmd_in_ready) begin
@@ -168,7 +174,7 @@ module omu_cmd_dispatch #(
   ) u_cmd_fifo (
     .clk_i,
     .rst_ni,
-    .clr_i       (1'b0),
+    .clr_i,
     .in_valid_i  (cmd_in_valid),
     .in_ready_o  (cmd_in_ready),
     .in_data_i   (cmd_in),
@@ -247,6 +253,13 @@ module omu_cmd_dispatch #(
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
+      q_done_q   <= 1'b0;
+      q_status_q <= '0;
+      q_depth_q  <= '0;
+      q_lo_q     <= '0;
+      rb_done_q  <= 1'b0;
+      rb_word_q  <= '0;
+    end else if (clr_i) begin
       q_done_q   <= 1'b0;
       q_status_q <= '0;
       q_depth_q  <= '0;

@@ -14,6 +14,9 @@
 // stall counter counts those cycles); nothing is dropped.
 // Queries and reads: one may be outstanding at a time (cmd_ready_o is low for the next query
 // or read until its response was taken); the response comes back on rsp_*.
+// clr_i (soft reset) is a synchronous clear of everything: queues, PEs (empty map, counters
+// 0), the outstanding response, the dispatch and stall counters; a command or response
+// handshaking in that cycle is dropped.
 //
 // The root of the octree (depth 0) is not stored: it exists when any PE root exists and its
 // value is the max of the PE roots (OctoMap's inner-node rule). OctoMap would prune the root
@@ -31,6 +34,7 @@ module omu_core #(
 ) (
   input  logic                  clk_i,
   input  logic                  rst_ni,
+  input  logic                  clr_i,         // synchronous clear (soft reset)
 
   input  omu_pkg::logodds_t     cfg_hit_i,
   input  omu_pkg::logodds_t     cfg_miss_i,
@@ -124,6 +128,10 @@ module omu_core #(
       pending_q        <= 1'b0;
       rsp_pe_q         <= '0;
       cnt_dispatched_q <= '0;
+    end else if (clr_i) begin
+      pending_q        <= 1'b0;
+      rsp_pe_q         <= '0;
+      cnt_dispatched_q <= '0;
     end else begin
       pending_q     <= pending_d;
       rsp_pe_q      <= rsp_pe_d;
@@ -151,7 +159,7 @@ module omu_core #(
     ) u_queue (
       .clk_i,
       .rst_ni,
-      .clr_i       (1'b0),
+      .clr_i,
       .in_valid_i  (q_in_valid[p]),
       .in_ready_o  (q_in_ready[p]),
       .in_data_i   (cmd_i),
@@ -172,6 +180,7 @@ module omu_core #(
     ) u_pe (
       .clk_i,
       .rst_ni,
+      .clr_i,
       .cfg_hit_i,
       .cfg_miss_i,
       .cfg_clamp_min_i,
@@ -200,6 +209,8 @@ module omu_core #(
 
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) begin
+        stall_q <= '0;
+      end else if (clr_i) begin
         stall_q <= '0;
       end else if (stall[p]) begin
         stall_q <= stall_q + CntW'(1);
@@ -239,8 +250,10 @@ module omu_core #(
   `OMU_ASSERT_INIT(EightPes_A, NumPes == 8)
   `OMU_ASSERT_INIT(ReqWidth_A, ReqW == $bits(omu_pkg::pe_req_t))
   `OMU_ASSERT_INIT(RspWidth_A, RspW == $bits(omu_pkg::pe_rsp_t))
-  `OMU_ASSERT(CmdStable_A, cmd_valid_i && !cmd_ready_o |=> cmd_valid_i && $stable(cmd_i))
-  `OMU_ASSERT(RspStable_A, rsp_valid_o && !rsp_ready_i |=> rsp_valid_o && $stable(rsp_o))
+  `OMU_ASSERT(CmdStable_A, cmd_valid_i && !cmd_ready_o && !clr_i |=>
+                           cmd_valid_i && $stable(cmd_i))
+  `OMU_ASSERT(RspStable_A, rsp_valid_o && !rsp_ready_i && !clr_i |=>
+                           rsp_valid_o && $stable(rsp_o))
   `OMU_ASSERT(OneResponder_A, $onehot0(pe_rsp_valid))
   `OMU_ASSERT(RspOnlyWhenPending_A, |pe_rsp_valid |-> pending_q && pe_rsp_valid[rsp_pe_q])
 

@@ -11,11 +11,14 @@
 // Handshake: start_i (one cycle, while !busy_o) loads a_i; busy_o stays high until the result
 // is in y_o, which then holds until the next start_i: 28 cycles (27 root bits, 1 rounding
 // step) for positive finite operands; special values are ready after the start_i edge.
+// clr_i returns the unit to its reset state (busy_o low, y_o 0) at the next edge, a start_i
+// in the same cycle included.
 `include "omu_assert.svh"
 
 module omu_fp_sqrt (
   input  logic        clk_i,
   input  logic        rst_ni,
+  input  logic        clr_i,     // synchronous clear: abandons an operation in progress
   input  logic        start_i,
   input  logic [31:0] a_i,
   output logic        busy_o,
@@ -106,6 +109,10 @@ module omu_fp_sqrt (
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
+      busy_q <= 1'b0;
+      cnt_q  <= '0;
+      y_q    <= '0;
+    end else if (clr_i) begin
       busy_q <= 1'b0;
       cnt_q  <= '0;
       y_q    <= '0;

@@ -24,6 +24,10 @@
 //
 // Configuration inputs are sampled when a request is accepted.
 //
+// clr_i (soft reset) is a synchronous clear: at the next edge the PE is in its reset state
+// (empty map and allocator, counters 0, overflow_o low); a request or response handshaking in
+// that cycle is dropped. The banks keep their contents (not needed: the map is empty).
+//
 // Memory full: an update that needs more new rows than are free is refused before it
 // changes anything; overflow_o (sticky until err_clear_i or OpClear) and cnt_refused_o
 // record it. Updates that need no new row keep working.
@@ -43,6 +47,7 @@ module omu_pe #(
 ) (
   input  logic                  clk_i,
   input  logic                  rst_ni,
+  input  logic                  clr_i,        // synchronous clear (soft reset)
 
   // Configuration (fixed point, see omu_pkg)
   input  omu_pkg::logodds_t     cfg_hit_i,
@@ -68,7 +73,7 @@ module omu_pe #(
   output logic                  root_valid_o, // the PE root (depth-1 node) exists
   output omu_pkg::word_t        root_word_o,  // copy of row 0, bank 0
 
-  // Counters (reset by rst_ni only)
+  // Counters (cleared by rst_ni and clr_i, not by OpClear)
   output logic [CntW-1:0]       cnt_updates_o,
   output logic [CntW-1:0]       cnt_noops_o,
   output logic [CntW-1:0]       cnt_prunes_o,
@@ -524,6 +529,31 @@ module omu_pe #(
       cnt_expands_q <= '0;
       cnt_refused_q <= '0;
       cnt_busy_q    <= '0;
+    end else if (clr_i) begin
+      state_q       <= StIdle;
+      op_q          <= '0;
+      key_q         <= '0;
+      delta_q       <= '0;
+      cmin_q        <= '0;
+      cmax_q        <= '0;
+      thres_q       <= '0;
+      depth_q       <= 5'd1;
+      dterm_q       <= 5'd1;
+      expand_q      <= 1'b0;
+      tlo_q         <= '0;
+      par_q         <= '0;
+      cw_q          <= '0;
+      next_unused_q <= RowCntW'(1);
+      root_valid_q  <= 1'b0;
+      root_word_q   <= '0;
+      overflow_q    <= 1'b0;
+      rsp_q         <= '0;
+      cnt_updates_q <= '0;
+      cnt_noops_q   <= '0;
+      cnt_prunes_q  <= '0;
+      cnt_expands_q <= '0;
+      cnt_refused_q <= '0;
+      cnt_busy_q    <= '0;
     end else begin
       state_q       <= state_d;
       op_q          <= op_d;
@@ -585,7 +615,7 @@ module omu_pe #(
   ) u_stack (
     .clk_i,
     .rst_ni,
-    .clear_i     (stk_clear),
+    .clear_i     (stk_clear || clr_i),
     .push_i      (stk_push),
     .push_data_i (stk_push_data),
     .pop_i       (stk_pop),
@@ -600,8 +630,10 @@ module omu_pe #(
   // ---------------------------------------------------------------------------------------
   `OMU_ASSERT_INIT(RowsRange_A, Rows >= 2 && Rows <= (1 << 30))
   `OMU_ASSERT_INIT(PeIdRange_A, PeId < 8)
-  `OMU_ASSERT(ReqStable_A, req_valid_i && !req_ready_o |=> req_valid_i && $stable(req_i))
-  `OMU_ASSERT(RspStable_A, rsp_valid_o && !rsp_ready_i |=> rsp_valid_o && $stable(rsp_o))
+  `OMU_ASSERT(ReqStable_A, req_valid_i && !req_ready_o && !clr_i |=>
+                           req_valid_i && $stable(req_i))
+  `OMU_ASSERT(RspStable_A, rsp_valid_o && !rsp_ready_i && !clr_i |=>
+                           rsp_valid_o && $stable(rsp_o))
   `OMU_ASSERT(DescendPtrInRange_A,
               state_q == StDown && w_exists && depth_q != 5'd16 && w_cur.tags != '0 |->
               w_cur.ptr != '0 && w_cur.ptr < 32'(Rows))

@@ -28,6 +28,8 @@
 // set-up time stream at one voxel per cycle.
 //
 // Ports (a transfer is valid & ready at a rising edge of clk_i)
+//   clr_i        synchronous clear: the next edge drops every point in progress (front end,
+//                prepared slot, walker, output register) and returns to the reset state
 //   cfg_*_i      sampled with each accepted point (float32 bit patterns)
 //   pt_valid_i   point in. The source must not wait for pt_ready_o, and holds pt_valid_i
 //                and pt_i stable while pt_valid_i & !pt_ready_o (checked by PtHold_A).
@@ -54,6 +56,7 @@ module omu_ray_caster #(
 ) (
   input  logic          clk_i,
   input  logic          rst_ni,
+  input  logic          clr_i,
   input  logic [31:0]   cfg_scale_i,        // float32: 1/resolution (5.0 for 0.2 m)
   input  logic [31:0]   cfg_origin_x_i,     // float32 metres, world frame
   input  logic [31:0]   cfg_origin_y_i,
@@ -155,6 +158,7 @@ module omu_ray_caster #(
     omu_fp_div u_div (
       .clk_i   (clk_i),
       .rst_ni  (rst_ni),
+      .clr_i   (clr_i),
       .start_i (div_start),
       .a_i     (dif_q[32*i +: 32]),
       .b_i     (sqrt_y),
@@ -166,6 +170,7 @@ module omu_ray_caster #(
   omu_fp_sqrt u_sqrt (
     .clk_i   (clk_i),
     .rst_ni  (rst_ni),
+    .clr_i   (clr_i),
     .start_i (sqrt_start),
     .a_i     (ns_q),
     .busy_o  (sqrt_busy),
@@ -402,6 +407,12 @@ module omu_ray_caster #(
       rej_nan_q    <= 1'b0;
       rej_range_q  <= 1'b0;
       ray_q        <= 1'b0;
+    end else if (clr_i) begin
+      fe_q         <= FeIdle;
+      prep_valid_q <= 1'b0;
+      rej_nan_q    <= 1'b0;
+      rej_range_q  <= 1'b0;
+      ray_q        <= 1'b0;
     end else begin
       fe_q         <= fe_d;
       prep_valid_q <= prep_valid_d;
@@ -450,6 +461,7 @@ module omu_ray_caster #(
   omu_ray_dda #(.FracW(FracW)) u_dda (
     .clk_i            (clk_i),
     .rst_ni           (rst_ni),
+    .clr_i            (clr_i),
     .ray_valid_i      (prep_valid_q),
     .ray_ready_o      (dda_ready),
     .ray_origin_key_i (pko_q),
@@ -478,8 +490,8 @@ module omu_ray_caster #(
   // ---------------------------------------------------------------------------------------------
   `OMU_ASSERT_INIT(FracWRange_A, FracW >= 8 && FracW <= 26)
   `OMU_ASSERT_INIT(TieRuleRange_A, TieRule <= 2)
-  // The source holds the point while stalled.
-  `OMU_ASSERT(PtHold_A, pt_valid_i && !pt_ready_o |=> pt_valid_i && $stable(pt_i))
+  // The source holds the point while stalled (a clear empties the source too).
+  `OMU_ASSERT(PtHold_A, pt_valid_i && !pt_ready_o && !clr_i |=> pt_valid_i && $stable(pt_i))
   // One outcome per point.
   `OMU_ASSERT(OnePulse_A, $onehot0({rej_nan_o, rej_range_o, ray_o}))
   // The dividers and the square root finish before their results are used.

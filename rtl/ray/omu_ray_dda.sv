@@ -18,6 +18,8 @@
 // the hit, or nothing for a ray truncated at max range).
 //
 // Ports
+//   clr_i                       synchronous clear: the next edge drops the ray in the walker
+//                               and the voxel in the output register
 //   ray_valid_i / ray_ready_o   prepared ray in (valid/ready; the ray_* inputs hold while
 //                               ray_valid_i & !ray_ready_o). ray_ready_o depends on
 //                               vox_ready_i (a finishing ray frees the walker).
@@ -35,6 +37,7 @@ module omu_ray_dda #(
 ) (
   input  logic            clk_i,
   input  logic            rst_ni,
+  input  logic            clr_i,
 
   input  logic            ray_valid_i,
   output logic            ray_ready_o,
@@ -167,6 +170,9 @@ module omu_ray_dda #(
     if (!rst_ni) begin
       active_q <= 1'b0;
       ov_q     <= 1'b0;
+    end else if (clr_i) begin
+      active_q <= 1'b0;
+      ov_q     <= 1'b0;
     end else begin
       active_q <= active_d;
       ov_q     <= ov_d;
@@ -198,10 +204,11 @@ module omu_ray_dda #(
   // Assertions
   // -------------------------------------------------------------------------------------------
   // The output holds while stalled.
-  `OMU_ASSERT(VoxHold_A, vox_valid_o && !vox_ready_i |=>
+  `OMU_ASSERT(VoxHold_A, vox_valid_o && !vox_ready_i && !clr_i |=>
                          vox_valid_o && $stable(vox_key_o) && $stable(vox_hit_o))
   // The ray input holds while stalled (protocol of the front end).
-  `OMU_ASSERT(RayHold_A, ray_valid_i && !ray_ready_o |=> ray_valid_i && $stable(ray_t_i) &&
+  `OMU_ASSERT(RayHold_A, ray_valid_i && !ray_ready_o && !clr_i |=>
+                         ray_valid_i && $stable(ray_t_i) &&
                          $stable(ray_origin_key_i) && $stable(ray_end_key_i))
   // A walking ray never steps a zero axis, and T never overflows TW bits.
   `OMU_ASSERT(NoZeroAxisStep_A, !(active_q && adv && !finish && zero_q[sel]))

@@ -41,6 +41,7 @@ class CoreDriver {
     dut_->cmd_valid_i = 0;
     dut_->rsp_ready_i = 0;
     dut_->err_clear_i = 0;
+    dut_->clr_i = 0;
     dut_.reset();
   }
 

@@ -111,6 +111,7 @@ TEST(OMU_RAY_UNIT_SUITE, MatchesModelAndHost) {
   }
 #elif OMU_RAY_UNIT == OMU_UNIT_FDIV || OMU_RAY_UNIT == OMU_UNIT_FSQRT
   dut->start_i = 0;
+  dut->clr_i = 0;
   dut.reset();
   for (int i = 0; i < 150000; ++i) {
     const uint32_t a = rand_f32(r), b = (i & 1) ? near_f32(r, a) : rand_f32(r);

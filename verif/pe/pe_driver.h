@@ -75,6 +75,7 @@ class PeDriver {
     dut_->req_valid_i = 0;
     dut_->rsp_ready_i = 0;
     dut_->err_clear_i = 0;
+    dut_->clr_i = 0;
     dut_.reset();
   }
 

@@ -36,12 +36,15 @@ inline std::ostream& operator<<(std::ostream& os, const RayPattern& p) { return 
 template <class V>
 class RayDriver {
  public:
-  RayDriver(Dut<V>& dut, RayPattern pat, uint64_t seed, unsigned frac_w, TieRule tie)
+  // reset = false: take the DUT over in the state it is in (e.g. after a clr_i pulse), which
+  // must be idle with nothing on the output.
+  RayDriver(Dut<V>& dut, RayPattern pat, uint64_t seed, unsigned frac_w, TieRule tie, bool reset = true)
       : dut_(dut), pat_(pat), rng_(seed), model_(frac_w, tie) {
     dut_->pt_valid_i = 0;
     dut_->vox_ready_i = 0;
+    dut_->clr_i = 0;
     set_cfg(RayConfig{});
-    dut_.reset();
+    if (reset) dut_.reset();
   }
 
   struct Item {

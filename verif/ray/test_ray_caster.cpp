@@ -4,8 +4,8 @@
 // omu_ray_caster against its bit-exact C++ model (omu::RayCasterModel): random rays of every
 // category (axis-aligned, diagonal, near-tie, short/long, max-range truncated, NaN/Inf and
 // out-of-range points, origin key == end key) under a matrix of source idles x sink
-// back-pressure, directed cases, reset in the middle of a ray, the first points of the real
-// scan, and the throughput (cycles per voxel) and per-point cost.
+// back-pressure, directed cases, reset and synchronous clear in the middle of a ray, the first
+// points of the real scan, and the throughput (cycles per voxel) and per-point cost.
 // Replay a random test with the OMU_SEED printed in its output; OMU_TRACE=1 writes an FST.
 // Built twice (verif/ray/CMakeLists.txt): the default parameters, and FracW = 16 with the
 // higher-axis tie rule (OMU_RAY_FRACW, OMU_RAY_TIE).
@@ -191,6 +191,46 @@ TEST_F(RayCasterTest, ResetInTheMiddleOfARay) {
   }
   ASSERT_TRUE(drv.run());
   drv.expect_equal("after reset");
+}
+
+// The synchronous clear (omu_top's soft reset) in the middle of a walk, of the square root and
+// of the divisions of a truncated ray: one cycle of clr_i returns the ray caster to its reset
+// state (no asynchronous reset in between), and every later ray is exact again.
+TEST_F(RayCasterTest, ClearInTheMiddleOfARay) {
+  const uint64_t seed = omu::test_seed(78);
+  print_replay(seed);
+  struct Phase {
+    const char* what;
+    float mr;
+    unsigned cycles;  // cycles to run before the clear
+  };
+  const Phase phases[] = {{"walk", 0, 200}, {"sqrt", 2, 12}, {"div", 2, 45}};
+  rt::Rng rng(seed);
+  bool reset = true;
+  for (const Phase& ph : phases) {
+    {
+      Driver drv(dut, {"none", 0, 0}, seed, kFracW, kTie, reset);
+      reset = false;
+      const float o[3] = {0.1f, 0.2f, 0.3f}, p[3] = {80.0f, -40.0f, 20.0f};
+      drv.push(make_cfg(5, o, ph.mr), make_pt(p));
+      drv.run(ph.cycles);
+      EXPECT_FALSE(dut->idle_o) << ph.what;
+    }
+    dut->clr_i = 1;
+    dut.tick();
+    dut->clr_i = 0;
+    dut.eval();
+    EXPECT_TRUE(dut->idle_o) << ph.what;
+    EXPECT_FALSE(dut->vox_valid_o) << ph.what;
+    Driver drv(dut, {"clear", 20, 20}, seed, kFracW, kTie, false);
+    for (int i = 0; i < 30; ++i) {
+      float o[3], p[3], mr;
+      rt::make_ray(i % 3 ? rt::Cat::kRandom : rt::Cat::kMaxRange, rng, 5.0f, o, p, &mr);
+      drv.push(make_cfg(5, o, mr), make_pt(p));
+    }
+    ASSERT_TRUE(drv.run());
+    drv.expect_equal(std::string("after a clear in the ") + ph.what);
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
