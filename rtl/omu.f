@@ -22,6 +22,7 @@ rtl/reg/omu_axil_slave.sv
 rtl/reg/omu_regs.sv
 rtl/pe/omu_prune_stack.sv
 rtl/pe/omu_pe.sv
+rtl/pe/omu_pe_tracer.sv
 rtl/core/omu_core.sv
 rtl/core/omu_cmd_dispatch.sv
 rtl/core/omu_status.sv

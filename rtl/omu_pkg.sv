@@ -19,6 +19,9 @@ package omu_pkg;
 
   localparam int unsigned TreeDepth   = 16;  // OctoMap tree depth
   localparam int unsigned KeyW        = 16;  // key bits per axis
+  // One PE per first-level octant: the key's top bit per axis selects the PE, so the count is
+  // fixed by the tree, not a design choice (a different count needs another partition).
+  localparam int unsigned NumPes      = 8;
   localparam int unsigned NumBanks    = 8;   // banks per PE = children per node
   localparam int unsigned WordW       = 64;  // node word width
   localparam int unsigned LogOddsW    = 16;
@@ -124,10 +127,20 @@ package omu_pkg;
   // omu_cmd_dispatch.
   localparam int unsigned CmdW = 3 + 96;
 
-  // Event kinds reported to the simulation event log (omu_pe_event DPI call).
-  localparam int EvPrune  = 0;
-  localparam int EvExpand = 1;
-  localparam int EvCreate = 2;
-  localparam int EvRefuse = 3;
+  // PE events (omu_pe event_o, logged by omu_pe_tracer in simulation): a prune, an expansion,
+  // a created path node, a refused update. At most one per cycle.
+  localparam logic [1:0] EvPrune  = 2'd0;
+  localparam logic [1:0] EvExpand = 2'd1;
+  localparam logic [1:0] EvCreate = 2'd2;
+  localparam logic [1:0] EvRefuse = 2'd3;
+
+  typedef struct packed {
+    logic              valid;
+    logic [1:0]        kind;   // Ev*
+    logic [DepthW-1:0] depth;  // depth of the node pruned / expanded / created, or of the walk
+    logic [31:0]       row;    // row freed (prune), taken (expand, create), rows needed (refuse)
+    logodds_t          value;  // log-odds of the node: after the prune, of the expanded node
+                               // (expand); 0 for create and refuse
+  } pe_event_t;
 
 endpackage : omu_pkg

@@ -32,7 +32,6 @@
 `include "omu_assert.svh"
 
 module omu_top #(
-  parameter int unsigned NumPes = 8,
   parameter int unsigned Rows = 4096,       // rows per bank of every PE
   parameter int unsigned QueueDepth = 4,    // per-PE voxel queue
   parameter int unsigned CmdDepth = 8,      // host command FIFO
@@ -62,6 +61,7 @@ module omu_top #(
   input  logic        s_axil_rready
 );
 
+  localparam int unsigned NumPes = omu_pkg::NumPes;  // one PE per first-level octant
   localparam int unsigned CntW = 48;
   localparam int unsigned RowCntW = $clog2(Rows + 1);
   localparam int unsigned CmdCntW = $clog2(CmdDepth + 1);
@@ -200,7 +200,6 @@ module omu_top #(
   logic [NumPes*RowCntW-1:0] rows_used, rows_hwm;
 
   omu_core #(
-    .NumPes(NumPes),
     .Rows(Rows),
     .QueueDepth(QueueDepth),
     .CntW(CntW)
@@ -241,9 +240,7 @@ module omu_top #(
   // ---------------------------------------------------------------------------------------
   // Status, errors, global counters
   // ---------------------------------------------------------------------------------------
-  omu_status #(
-    .NumPes(NumPes)
-  ) u_status (
+  omu_status u_status (
     .clk_i,
     .rst_ni,
     .begin_scan_i      (reg2hw.ctrl.begin_scan),

@@ -20,9 +20,7 @@
 #            (scripts/synth_depth.py). An ESTIMATE for timing, see docs/synthesis.md.
 # mem, generic and xilinx also flatten and run check -assert and scc -expect 0, so
 # combinational loops through module ports are found too.
-# Every flow first elaborates (read, chparam, hierarchy) and writes RTLIL; derivations that
-# are the same circuit (the 8 omu_pe of omu_core differ only in PeId, used by simulation
-# code alone) are then merged (synth_report.py dedupe), so each is synthesized once.
+# Every flow is one Yosys run: read, (chparam,) hierarchy, then the flow's passes.
 # Before the flows: a source check (synth_report.py scan) for two constructs Yosys 0.23 gets
 # wrong without an error (packed dimensions on typedef'd types; unpacked arrays of structs),
 # and one parse of all files (and of the examples in rtl/sram/examples/), so a syntax error
@@ -33,7 +31,6 @@
 #
 # Output: OUTDIR/<top>_<flow>.{ys,log,json,result.json} (Yosys scripts, log, netlist, checks),
 #         OUTDIR/<top>_<flow>.report.txt (generic, xilinx: per-module table; depth: paths),
-#         OUTDIR/<top>_<flow>.{elab.ys,elab.il,merge.ys} (elaboration and merge steps),
 #         OUTDIR/all_parse.*, OUTDIR/source_check.txt, OUTDIR/summary.txt (also printed).
 # Environment: YOSYS (default yosys), PYTHON (python3), SYNTH_FLOWS (flows of a bare TOP,
 #              "mem generic"), SYNTH_TIMEOUT (seconds per Yosys run, 1800), SYNTH_MEM_MB
@@ -134,10 +131,10 @@ XILINX_SYNTH="synth_xilinx -family xc7 -noiopad -noclkbuf"
 DEPTH_ABC="$OUTDIR/depth.abc"
 echo "strash; &get -n; &st; &synch2; &if -g; &put; map" > "$DEPTH_ABC"
 
-write_elab() {  # $1 top, $2 flow, $3 base: read + hierarchy, written as RTLIL
+write_script() {  # $1 top, $2 flow, $3 base
   local top=$1 flow=$2 base=$3 opt=""
   [ "$flow" = generic ] || [ "$flow" = depth ] && opt="-DOMU_SRAM_BLACKBOX"
-  echo "# elaboration of $top for the $flow flow"
+  echo "# $flow flow for $top"
   read_cmd "$opt"
   if [ "$flow" = xilinx ] && [ ${#XPARAMS[@]} -gt 0 ]; then
     echo "chparam ${XPARAMS[*]} $top"
@@ -146,17 +143,6 @@ write_elab() {  # $1 top, $2 flow, $3 base: read + hierarchy, written as RTLIL
   else
     echo "hierarchy -check -top $top"
   fi
-  echo "write_rtlil $base.elab.il"
-}
-
-write_script() {  # $1 top, $2 flow, $3 base
-  local top=$1 flow=$2 base=$3
-  cat <<EOF
-# $flow flow for $top (elaborated by $base.elab.ys; identical derivations merged)
-read_rtlil $base.elab.il
-script $base.merge.ys
-hierarchy -check -top $top
-EOF
   case "$flow" in
     mem) cat <<EOF
 # behavioural SRAM model, memories inferred and kept as \$mem cells
@@ -246,7 +232,7 @@ yosys_run() {  # $1 script, $2 log: one Yosys run under the limits; returns its 
   return $rc
 }
 
-# One flow (elaboration, merge, synthesis) + its analysis, meant to run in the background.
+# One flow (one Yosys run) + its analysis, meant to run in the background.
 # Writes $base.status (the analysis output) and $base.arc (its exit status). Limits:
 # SYNTH_TIMEOUT and SYNTH_MEM_MB per Yosys run.
 run_flow() {  # $1 top, $2 flow ("parse", "mem", "generic", "xilinx", "depth"), $3 base path
@@ -254,23 +240,7 @@ run_flow() {  # $1 top, $2 flow ("parse", "mem", "generic", "xilinx", "depth"), 
   base_stdout="$base.stdout"
   : > "$base_stdout"
   t1=$(now)
-  if [ "$flow" = parse ]; then
-    yosys_run "$base.ys" "$base.log"; rc=$?
-  else
-    yosys_run "$base.elab.ys" "$base.elab.log"; rc=$?
-    [ -s "$base.elab.log" ] || cp "$base_stdout" "$base.elab.log"
-    cp "$base.elab.log" "$base.log"
-    if [ $rc -eq 0 ]; then
-      "$PYTHON" "$REPORT" dedupe --il "$base.elab.il" --out "$base.merge.ys" >> "$base.log" 2>&1
-      rc=$?
-    fi
-    if [ $rc -eq 0 ]; then
-      yosys_run "$base.ys" "$base.main.log"; rc=$?
-      [ -s "$base.main.log" ] || cp "$base_stdout" "$base.main.log"
-      cat "$base.main.log" >> "$base.log"
-      rm -f "$base.main.log"
-    fi
-  fi
+  yosys_run "$base.ys" "$base.log"; rc=$?
   # An error before the log file is opened (e.g. bad command line) is only in stdout.
   [ -s "$base.log" ] || cp "$base_stdout" "$base.log"
   case "$flow" in
@@ -369,8 +339,7 @@ for spec in ${SPECS_RUN[@]+"${SPECS_RUN[@]}"}; do
     case "$flow" in xilinx) cost=200 ;; generic) cost=100 ;; depth) cost=20 ;; *) cost=5 ;; esac
     cost=$((cost + i))  # later tops of the list are the bigger ones
   fi
-  rm -f "$base".{log,json,result.json,report.txt,status,arc,stdout,elab.il,elab.log,merge.ys,main.log}
-  write_elab "$top" "$flow" "$base" > "$base.elab.ys"
+  rm -f "$base".{log,json,result.json,report.txt,status,arc,stdout}
   write_script "$top" "$flow" "$base" > "$base.ys"
   JOBS_LIST+=("$top $flow $base")
   COSTED+=("$cost $i")

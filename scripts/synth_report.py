@@ -27,13 +27,6 @@
       Writes RESULT.json (numbers + errors) and prints one status line. Exit 1 on any error.
       The generic and xilinx flows also write a per-module table (--report FILE).
 
-  synth_report.py dedupe --il ELAB.il --out MERGE.ys
-      Find derived modules that are identical after elaboration (e.g. the 8 omu_pe of
-      omu_core, which differ only in PeId, a parameter only simulation code reads) and write
-      the Yosys commands that make their instances share one module (chtype -map). Two
-      derivations are merged only if their RTLIL bodies are equal up to the numbering of
-      Yosys's automatic names, so the merged design is the same circuit.
-
   synth_report.py scan FILE...
       Source check for constructs Yosys 0.23 accepts but gets wrong without an error
       (Verilator builds them correctly, so simulation cannot notice):
@@ -250,17 +243,14 @@ def instance_counts(mods, top, black, errors=None):
     return inst
 
 
-def module_label(name, mod, top, hide=None):
-    """Readable name of a (derived) module: base name + the parameters that derived it.
-
-    hide: {base name: parameters to leave out} (parameters merged by dedupe)."""
+def module_label(name, mod, top):
+    """Readable name of a (derived) module: base name + the parameters that derived it."""
     base = base_name(name, mod)
     if name == top:
         return base
     pdv = mod.get("parameter_default_values", {})
-    skip = (hide or {}).get(base, set())
     ps = ",".join("%s=%d" % (k, param_int(v)) for k, v in sorted(pdv.items())
-                  if re.fullmatch(r"[01xz]+", str(v)) and k not in skip)
+                  if re.fullmatch(r"[01xz]+", str(v)))
     return "%s(%s)" % (base, ps) if ps else base
 
 
@@ -295,17 +285,7 @@ def own_and_total(mods, top, black, classify):
     return own, total
 
 
-def dedupe_hidden(dedupe_lines):
-    """{base: {parameters}} from the "dedupe: ..." lines of a log."""
-    hide = {}
-    for l in dedupe_lines:
-        m = re.search(r"derivations of (\S+) are the same circuit \(they differ only in ([^)]*)\)", l)
-        if m:
-            hide.setdefault(m.group(1), set()).update(x.strip() for x in m.group(2).split(","))
-    return hide
-
-
-def module_table(mods, top, black, classify, columns, title, hide=None):
+def module_table(mods, top, black, classify, columns, title):
     """Text table: one row per module in hierarchy order (children indented under their
     first parent, the bigger first), own cells and cells including the children."""
     inst = instance_counts(mods, top, black)
@@ -324,7 +304,7 @@ def module_table(mods, top, black, classify, columns, title, hide=None):
             dfs(k, depth + 1)
 
     dfs(top, 0)
-    rows = [("  " * d + module_label(n, mods[n], top, hide), inst[n], own[n], total[n])
+    rows = [("  " * d + module_label(n, mods[n], top), inst[n], own[n], total[n])
             for n, d in order]
     w = max([len(r[0]) for r in rows] + [len("module")])
     hdr = "%-*s %5s  " % (w, "module", "inst") + " ".join("%9s" % c for c, _ in columns)
@@ -436,7 +416,7 @@ def is_vendor_cell(mod):
     return (attr_true(mod, "blackbox") or attr_true(mod, "whitebox")) and "/xilinx/cells_" in src
 
 
-def analyze_xilinx(netlist, part, hide=None):
+def analyze_xilinx(netlist, part):
     mods = netlist["modules"]
     errors = []
     black = {n for n, m in mods.items() if attr_true(m, "blackbox") or attr_true(m, "whitebox")}
@@ -535,7 +515,7 @@ def analyze_xilinx(netlist, part, hide=None):
 
     table, per_module = module_table(mods, top, black, xilinx_classify, XILINX_COLUMNS,
                                      "synth_xilinx (7-series) of %s: Xilinx primitives per module"
-                                     % base_name(top, mods[top]), hide)
+                                     % base_name(top, mods[top]))
     numbers = {
         "top": top,
         "cells": {t: n for t, n in sorted(collections.Counter(
@@ -569,167 +549,6 @@ def count_leaf_types(mods, inst, black):
                 continue
             c[t] += mult
     return c
-
-
-# ------------------------------------------------------------------------------------------
-# Merging identical derivations (dedupe)
-# ------------------------------------------------------------------------------------------
-RTLIL_MODULE = re.compile(r"((?:^attribute [^\n]*\n)*)^module (\S+)\n(.*?)^end\n", re.S | re.M)
-
-
-def rtlil_items(lines, i, indent):
-    """Parse the RTLIL items at exactly `indent` spaces from lines[i:].
-
-    An item is (attribute lines, head line, child items, closing "end" or None)."""
-    items = []
-    attrs = []
-    while i < len(lines):
-        line = lines[i]
-        ind = len(line) - len(line.lstrip(" "))
-        if ind < indent or (ind == indent and line.strip() == "end"):
-            break
-        if line.lstrip().startswith("attribute "):
-            attrs.append(line.strip())
-            i += 1
-            continue
-        head = line.strip()
-        i += 1
-        children, i = rtlil_items(lines, i, indent + 2) if i < len(lines) and \
-            len(lines[i]) - len(lines[i].lstrip(" ")) > indent else ([], i)
-        closing = None
-        if i < len(lines) and lines[i].strip() == "end" and \
-                len(lines[i]) - len(lines[i].lstrip(" ")) == indent:
-            closing = "end"
-            i += 1
-        items.append((tuple(attrs), head, children, closing))
-        attrs = []
-    return items, i
-
-
-def rtlil_canon(items, ctx):
-    """Canonical text of an item list. Order is ignored where it carries no meaning: the
-    declarations of a module (wires, cells, processes, connections), the parameters and
-    connections of a cell, and runs of assign/update actions with distinct targets."""
-    texts = []
-    for attrs, head, children, closing in items:
-        kind = head.split(" ", 1)[0]
-        sub = {"cell": "cell", "process": "proc", "switch": "switch", "case": "proc",
-               "sync": "proc"}.get(kind, "other")
-        texts.append((head, "\n".join(attrs) + "\n" + head + "\n" +
-                      rtlil_canon(children, sub) + ("\nend" if closing else "")))
-    if ctx in ("module", "cell"):
-        return "\n".join(sorted(t for _, t in texts))
-    if ctx != "proc":
-        return "\n".join(t for _, t in texts)
-    out, run = [], []
-
-    def targets(head):
-        """The wires an assign/update action drives (its left-hand side)."""
-        rest = head.split(" ", 1)[1]
-        if rest.startswith("{"):
-            lhs = rest[:rest.index("}") + 1]
-        else:
-            toks = rest.split(" ")
-            lhs = toks[0] + (" " + toks[1] if len(toks) > 1 and toks[1].startswith("[") else "")
-        return set(re.findall(r"[\\$]\S+", lhs)) - {"{", "}"}
-
-    def flush():
-        # Actions on different wires commute (each wire keeps the last action on it, and
-        # right-hand sides read final values); actions that share a wire keep their order.
-        # The normal form takes, at each step, the smallest text among the actions that no
-        # earlier pending action sharing a wire precedes.
-        pending = [(targets(h), t) for h, t in run]
-        while pending:
-            best = None
-            for j, (tg, t) in enumerate(pending):
-                if any(tg & pending[i][0] for i in range(j)):
-                    continue
-                if best is None or t < pending[best][1]:
-                    best = j
-            out.append(pending.pop(best)[1])
-        run.clear()
-
-    for head, t in texts:
-        if re.match(r"(assign|update) ", head) and "\n" not in t.strip("\n"):
-            run.append((head, t))
-        else:
-            flush()
-            out.append(t)
-    flush()
-    return "\n".join(out)
-
-
-RTLIL_AUTO = re.compile(r"\$\S+")
-
-
-def canonical_bodies(mods):
-    """{name: canonical text} for derivations of one module (same base name).
-
-    Yosys names internal objects with numbers from one global counter ($...$1234), in an
-    order that may differ between derivations. Each such identifier is replaced by its
-    skeleton (the name without the numbers after a '$', e.g.
-    "$0$bitselwrite$sel$rtl/pe/omu_pe.sv:235$[31:0]$"), which is unique in most cases; where
-    several identifiers of one module share a skeleton, they are told apart by the order of
-    their numbers ("#0", "#1", ...). The renaming is one-to-one within each module, so equal
-    canonical texts mean the same circuit up to internal names. Module parameters are
-    dropped: after elaboration they are only labels."""
-    out = {}
-    for n, (attrs, body) in mods.items():
-        lines = [l for l in body.split("\n") if l.strip() and not l.startswith("  parameter ")]
-        text = "\n".join(lines)
-        groups = collections.defaultdict(set)
-        for tok in set(RTLIL_AUTO.findall(text)):
-            if tok.startswith("$paramod") or not re.search(r"\$\d", tok):
-                continue
-            groups[re.sub(r"\$\d+", "$", tok)].add(tok)
-        ren = {}
-        for skel, toks in groups.items():
-            if len(toks) == 1:
-                ren[next(iter(toks))] = skel
-            else:
-                order = sorted(toks, key=lambda t: [int(x) for x in re.findall(r"\$(\d+)", t)])
-                for k, t in enumerate(order):
-                    ren[t] = "%s#%d" % (skel, k)
-        text = RTLIL_AUTO.sub(lambda m: ren.get(m.group(0), m.group(0)), text)
-        items, _ = rtlil_items(text.split("\n"), 0, 2)
-        out[n] = attrs + rtlil_canon(items, "module")
-    return out
-
-
-def cmd_dedupe(a):
-    with open(a.il, encoding="utf-8", errors="replace") as f:
-        text = f.read()
-    by_base = collections.defaultdict(dict)
-    params = {}
-    for attrs, name, body in RTLIL_MODULE.findall(text):
-        if not name.startswith("$paramod"):
-            continue
-        by_base[name.split("\\")[-1]][name] = (attrs, body)
-        params[name] = dict(re.findall(r"^  parameter \\(\S+) (.*)$", body, re.M))
-    groups = collections.defaultdict(list)  # (base, canonical body) -> [names]
-    for base, mods in by_base.items():
-        if len(mods) < 2:
-            continue
-        for name, canon in canonical_bodies(mods).items():
-            groups[(base, canon)].append(name)
-    cmds = []
-    for (base, _), names in sorted(groups.items()):
-        if len(names) < 2:
-            continue
-        # keep the derivation with the smallest parameter values (PeId 0 for the PEs)
-        names.sort(key=lambda n: sorted((k, int(v) if re.fullmatch(r"\d+", v) else 0, v)
-                                        for k, v in params[n].items()))
-        keep = names[0]
-        differ = sorted({k for n in names for k in params[n]
-                         if params[n].get(k) != params[keep].get(k)})
-        for n in names[1:]:
-            cmds.append("chtype -map %s %s" % (n, keep))
-        print("dedupe: %d derivations of %s are the same circuit (they differ only in %s): "
-              "synthesized once" % (len(names), base, ", ".join(differ) or "nothing"))
-    with open(a.out, "w", encoding="utf-8") as f:
-        f.write("# identical derivations share one module (synth_report.py dedupe)\n")
-        f.write("".join(c + "\n" for c in cmds))
-    return 0
 
 
 # ------------------------------------------------------------------------------------------
@@ -826,13 +645,11 @@ def cmd_analyze(a):
             log_text = f.read()
     except OSError:
         log_text = ""
-    # A flow may be several Yosys runs (elaboration, then synthesis): add their CPU times.
+    # CPU time of the Yosys run (the sum of the CPU lines its log has).
     cpu = re.findall(r"CPU: user ([0-9.]+)s system ([0-9.]+)s", log_text)
     result = {"top": a.top, "flow": a.flow, "seconds": a.seconds, "rc": a.rc,
               "cpu_seconds": round(sum(float(u) + float(s) for u, s in cpu), 1) if cpu else None,
               "params": a.params or "", "part": a.part or "",
-              "dedupe": [l[len("dedupe: "):] for l in log_text.splitlines()
-                         if l.startswith("dedupe: ")],
               "warnings": warnings_of(log_text), "errors": [], "numbers": {}}
     table = ""
     if a.rc != 0:
@@ -842,8 +659,7 @@ def cmd_analyze(a):
             with open(a.json, encoding="utf-8") as f:
                 netlist = json.load(f)
             if a.flow == "xilinx":
-                result["numbers"], result["errors"], table = analyze_xilinx(
-                    netlist, a.part, dedupe_hidden(result["dedupe"]))
+                result["numbers"], result["errors"], table = analyze_xilinx(netlist, a.part)
             elif a.flow == "depth":
                 result["numbers"], result["errors"] = analyze_depth(netlist)
             else:
@@ -856,15 +672,13 @@ def cmd_analyze(a):
                     table, result["numbers"]["modules"] = module_table(
                         mods, top, black, generic_classify, GENERIC_COLUMNS,
                         "generic synth of %s (-DOMU_SRAM_BLACKBOX): Yosys gates per module"
-                        % a.top, dedupe_hidden(result["dedupe"]))
+                        % a.top)
         except (OSError, ValueError) as e:
             result["errors"] = ["cannot read the netlist %s: %s" % (a.json, e)]
     if a.report:
         with open(a.report, "w", encoding="utf-8") as f:
             if table:
                 f.write(table)
-                if result["dedupe"]:
-                    f.write("\n" + "\n".join("dedupe: " + d for d in result["dedupe"]) + "\n")
             elif a.flow == "depth" and result["numbers"]:
                 f.write(depth_report(result["numbers"], a.top))
             else:
@@ -1090,8 +904,6 @@ def cmd_summary(a):
             continue
         out.append("%s / %s" % (r["top"], r["flow"]) if r["flow"] != "parse"
                    else "reading the sources (all runs)")
-        for d in r.get("dedupe", []):
-            out.append("  " + d)
         if n and r["flow"] in ("mem", "generic"):
             out.append("  cells: " + (fmt_cells(n["cells"], None if r["flow"] == "mem" else 24)
                                       or "none"))
@@ -1141,17 +953,13 @@ def main():
     an.add_argument("--report", help="per-module table (generic, xilinx) or depth report")
     an.add_argument("--part", default="", help="xilinx flow: part the design must fit (PARTS)")
     an.add_argument("--params", default="", help="parameters the top was synthesized with")
-    de = sub.add_parser("dedupe")
-    de.add_argument("--il", required=True)
-    de.add_argument("--out", required=True)
     sc = sub.add_parser("scan")
     sc.add_argument("files", nargs="+")
     su = sub.add_parser("summary")
     su.add_argument("--source-check")
     su.add_argument("results", nargs="+")
     a = ap.parse_args()
-    return {"analyze": cmd_analyze, "dedupe": cmd_dedupe, "scan": cmd_scan,
-            "summary": cmd_summary}[a.cmd](a)
+    return {"analyze": cmd_analyze, "scan": cmd_scan, "summary": cmd_summary}[a.cmd](a)
 
 
 if __name__ == "__main__":

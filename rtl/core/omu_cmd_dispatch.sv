@@ -247,8 +247,8 @@ module omu_cmd_dispatch #(
   // ---------------------------------------------------------------------------------------
   logic              q_done_q, rb_done_q;
   logic [1:0]        q_status_q;
-  logic [4:0]        q_depth_q;
-  logic [15:0]       q_lo_q;
+  logic [omu_pkg::DepthW-1:0] q_depth_q;
+  omu_pkg::logodds_t q_lo_q;
   omu_pkg::node_t    rb_word_q;
 
   always_ff @(posedge clk_i or negedge rst_ni) begin

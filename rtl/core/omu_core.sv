@@ -26,10 +26,10 @@
 `include "omu_assert.svh"
 
 module omu_core #(
-  parameter int unsigned NumPes = 8,
   parameter int unsigned Rows = 4096,
   parameter int unsigned QueueDepth = 4,
   parameter int unsigned CntW = 48,
+  localparam int unsigned NumPes = omu_pkg::NumPes,  // one per first-level octant
   localparam int unsigned RowCntW = $clog2(Rows + 1)
 ) (
   input  logic                  clk_i,
@@ -145,12 +145,13 @@ module omu_core #(
   // ---------------------------------------------------------------------------------------
   // Queues and PEs
   // ---------------------------------------------------------------------------------------
-  omu_pkg::word_t    pe_root_word [NumPes];
+  omu_pkg::node_t    pe_root_word [NumPes];
   logic [NumPes-1:0] pe_root_valid;
 
   for (genvar p = 0; p < NumPes; p++) begin : gen_pe
     logic [ReqW-1:0] q_out_bits;
     omu_pkg::pe_rsp_t pe_rsp_s;
+    omu_pkg::pe_event_t pe_event;
     logic [CntW-1:0] stall_q;
 
     omu_fifo #(
@@ -175,7 +176,6 @@ module omu_core #(
 
     omu_pe #(
       .Rows(Rows),
-      .PeId(p),
       .CntW(CntW)
     ) u_pe (
       .clk_i,
@@ -204,7 +204,17 @@ module omu_core #(
       .cnt_refused_o (cnt_refused_o[p*CntW +: CntW]),
       .cnt_busy_o    (cnt_busy_o[p*CntW +: CntW]),
       .rows_used_o   (rows_used_o[p*RowCntW +: RowCntW]),
-      .rows_hwm_o    (rows_hwm_o[p*RowCntW +: RowCntW])
+      .rows_hwm_o    (rows_hwm_o[p*RowCntW +: RowCntW]),
+      .event_o       (pe_event)
+    );
+
+    // The simulation event log of PE p (empty in synthesis).
+    omu_pe_tracer #(
+      .PeId(p)
+    ) u_tracer (
+      .clk_i,
+      .rst_ni,
+      .event_i (pe_event)
     );
 
     always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -224,14 +234,14 @@ module omu_core #(
   // ---------------------------------------------------------------------------------------
   // Root (depth 0): derived from the PE roots
   // ---------------------------------------------------------------------------------------
-  logic [omu_pkg::LogOddsW-1:0] root_max;
-  logic                         root_have;
+  omu_pkg::logodds_t root_max;
+  logic              root_have;
   always_comb begin
     root_max = '0;
     root_have = 1'b0;
     for (int unsigned p = 0; p < NumPes; p++) begin
-      if (pe_root_valid[p] && (!root_have || $signed(pe_root_word[p][15:0]) > $signed(root_max))) begin
-        root_max = pe_root_word[p][15:0];
+      if (pe_root_valid[p] && (!root_have || pe_root_word[p].lo > root_max)) begin
+        root_max = pe_root_word[p].lo;
         root_have = 1'b1;
       end
     end
@@ -247,7 +257,6 @@ module omu_core #(
 
   assign idle_o = (&pe_idle) && !(|q_out_valid) && !pending_q;
 
-  `OMU_ASSERT_INIT(EightPes_A, NumPes == 8)
   `OMU_ASSERT_INIT(ReqWidth_A, ReqW == $bits(omu_pkg::pe_req_t))
   `OMU_ASSERT_INIT(RspWidth_A, RspW == $bits(omu_pkg::pe_rsp_t))
   `OMU_ASSERT(CmdStable_A, cmd_valid_i && !cmd_ready_o && !clr_i |=>

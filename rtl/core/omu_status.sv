@@ -18,8 +18,8 @@
 //   pe_err_clear_o              clears those flags: software cleared ERR.overflow, so a later
 //                               refusal sets ERR.overflow again
 module omu_status #(
-  parameter int unsigned NumPes = 8,
-  parameter int unsigned NumCfg = 10
+  parameter int unsigned NumCfg = 10,
+  localparam int unsigned NumPes = omu_pkg::NumPes
 ) (
   input  logic                                  clk_i,
   input  logic                                  rst_ni,

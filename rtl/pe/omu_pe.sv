@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 //
 // omu_pe: one OMU processing element. It owns one first-level subtree of the octree (tree
-// depths 1..16: the root's child PeId) in 8 banks of 64-bit node words and applies OctoMap's
+// depths 1..16: one child of the root) in 8 banks of 64-bit node words and applies OctoMap's
 // updateNode() to it exactly (see docs/pe.md and ../shared/spec/octomap-semantics.md).
 //
 // Memory layout
@@ -40,7 +40,6 @@
 
 module omu_pe #(
   parameter int unsigned Rows = 4096,  // rows per bank (paper: 4096)
-  parameter int unsigned PeId = 0,     // first-level octant owned; used by the event log
   parameter int unsigned CntW = 48,    // counter width
   localparam int unsigned RowW = $clog2(Rows),
   localparam int unsigned RowCntW = $clog2(Rows + 1)
@@ -81,12 +80,20 @@ module omu_pe #(
   output logic [CntW-1:0]       cnt_refused_o,
   output logic [CntW-1:0]       cnt_busy_o,
   output logic [RowCntW-1:0]    rows_used_o,  // rows holding nodes, row 0 included
-  output logic [RowCntW-1:0]    rows_hwm_o    // high-water mark of rows_used_o
+  output logic [RowCntW-1:0]    rows_hwm_o,   // high-water mark of rows_used_o
+
+  // Events: a prune, an expansion, a created path node, a refused update (at most one per
+  // cycle), for the simulation event log (omu_pe_tracer); unused by the design.
+  output omu_pkg::pe_event_t    event_o
 );
 
   localparam int unsigned NB = omu_pkg::NumBanks;
   localparam int unsigned LW = omu_pkg::LogOddsW;
   localparam int unsigned Levels = omu_pkg::TreeDepth;  // path entries, index = depth - 1
+  // Depths of the PE's subtree: the PE root (depth 1) down to the leaves (TreeDepth = 16).
+  localparam logic [omu_pkg::DepthW-1:0] DepthRoot = omu_pkg::DepthW'(1);
+  localparam logic [omu_pkg::DepthW-1:0] DepthLeaf = omu_pkg::DepthW'(omu_pkg::TreeDepth);
+  localparam logic [omu_pkg::DepthW-1:0] DepthLast = DepthLeaf - omu_pkg::DepthW'(1);
 
   typedef logic [NB*LW-1:0] rowvals_t;  // the 8 log-odds of one row, bank i at [16i +: 16]
 
@@ -107,7 +114,7 @@ module omu_pe #(
   // members of a function argument).
   function automatic logic [2:0] key_child(logic [3*omu_pkg::KeyW-1:0] k, logic [4:0] depth);
     logic [3:0] b;
-    b = 4'(5'd15 - depth);
+    b = 4'(DepthLast - depth);
     key_child = {k[32 + 32'(b)], k[16 + 32'(b)], k[32'(b)]};
   endfunction
 
@@ -126,7 +133,7 @@ module omu_pe #(
   logic [1:0]         op_d, op_q;
   omu_pkg::key_t      key_d, key_q;
   logic [LW-1:0]      delta_d, delta_q, cmin_d, cmin_q, cmax_d, cmax_q, thres_d, thres_q;
-  logic [4:0]         depth_d, depth_q;   // level being walked (1..16)
+  logic [omu_pkg::DepthW-1:0] depth_d, depth_q;   // level being walked (1..16)
   logic [4:0]         dterm_d, dterm_q;   // depth of the terminal node of the walk down
   logic               expand_d, expand_q; // terminal node was pruned: rows below are expanded
   logic [LW-1:0]      tlo_d, tlo_q;       // log-odds of the pruned terminal node
@@ -185,7 +192,7 @@ module omu_pe #(
   logic [RowW-1:0]    alloc_row;      // row taken in StAlloc
 
   assign lvl        = 4'(depth_q - 5'd1);
-  assign bank_cur   = (depth_q == 5'd1) ? 3'd0 : key_child(key_q, 5'(depth_q - 5'd1));
+  assign bank_cur   = (depth_q == DepthRoot) ? 3'd0 : key_child(key_q, 5'(depth_q - 5'd1));
   assign bank_child = key_child(key_q, depth_q);
 
   always_comb begin
@@ -195,9 +202,9 @@ module omu_pe #(
   end
 
   assign w_cur = bank_rdata[bank_cur];
-  assign w_exists = (depth_q == 5'd1) ? root_valid_q
+  assign w_exists = (depth_q == DepthRoot) ? root_valid_q
                   : (par_q[16 + 2*bank_cur +: 2] != omu_pkg::TagUnknown);
-  assign need_rows  = 5'd16 - depth_q;
+  assign need_rows  = DepthLeaf - depth_q;
   assign avail_rows = (RowCntW+1)'(stk_count) + (RowCntW+1)'(Rows) - (RowCntW+1)'(next_unused_q);
   assign noop = w_exists &&
       ((!delta_q[LW-1] && ($signed(w_cur.lo) >= $signed(cmax_q))) ||
@@ -260,7 +267,7 @@ module omu_pe #(
     up_prune = up_all_leaf && up_all_eq;
 
     up_new = '0;
-    if (depth_q == 5'd16) begin
+    if (depth_q == DepthLeaf) begin
       up_new.lo = up_sum_lo;
     end else if (up_prune) begin
       up_new.lo = row_val(up_vals, 3'd0);
@@ -338,7 +345,7 @@ module omu_pe #(
               inc_update = (req_i.op == omu_pkg::OpUpdate);
               // Read the PE root (row 0, bank 0).
               bank_req[0] = 1'b1;
-              depth_d = 5'd1;
+              depth_d = DepthRoot;
               path_we_row = 1'b1;  path_row_idx = 4'd0;  path_row_val = '0;
               path_we_fresh = 1'b1;  path_fresh_idx = 4'd0;  path_fresh_val = 1'b0;
               par_d = '0;
@@ -367,7 +374,7 @@ module omu_pe #(
         path_we_word = 1'b1;  path_word_idx = lvl;
         path_word_val = w_exists ? w_cur : '0;
         path_we_vals = 1'b1;  path_vals_idx = lvl;  path_vals_val = rd_vals;
-        if (w_exists && depth_q != 5'd16 && w_cur.tags != '0) begin
+        if (w_exists && depth_q != DepthLeaf && w_cur.tags != '0) begin
           // Inner node: read its children row.
           bank_req  = '1;
           bank_addr = w_cur.ptr[RowW-1:0];
@@ -398,7 +405,7 @@ module omu_pe #(
           dterm_d  = depth_q;
           expand_d = w_exists;   // a terminal node that exists below depth 16 is pruned
           tlo_d    = w_exists ? w_cur.lo : '0;
-          if (depth_q == 5'd16) begin
+          if (depth_q == DepthLeaf) begin
             state_d = StUp;
           end else begin
             state_d = StAlloc;
@@ -432,8 +439,8 @@ module omu_pe #(
         path_we_word2 = 1'b1;  path_word2_idx = 4'(depth_q);
         path_word2_val = '0;
         if (expand_q) path_word2_val[LW-1:0] = tlo_q;
-        if (depth_q == 5'd15) begin
-          depth_d = 5'd16;
+        if (depth_q == DepthLast) begin
+          depth_d = DepthLeaf;
           state_d = StUp;
         end else begin
           depth_d = depth_q + 5'd1;
@@ -450,18 +457,18 @@ module omu_pe #(
               bank_we[i] = 1'b1;
             end
           end
-          if (depth_q == 5'd1) begin
+          if (depth_q == DepthRoot) begin
             root_valid_d = 1'b1;
             root_word_d  = up_new;
           end
         end
-        if (depth_q != 5'd16 && up_prune) begin
+        if (depth_q != DepthLeaf && up_prune) begin
           stk_push = 1'b1;
           stk_push_data = prow_q[depth_q[3:0]];
           inc_prune = 1'b1;
         end
         cw_d = up_new[31:0];
-        if (up_early || depth_q == 5'd1) begin
+        if (up_early || depth_q == DepthRoot) begin
           state_d = StIdle;
         end else begin
           depth_d = depth_q - 5'd1;
@@ -512,8 +519,8 @@ module omu_pe #(
       cmin_q        <= '0;
       cmax_q        <= '0;
       thres_q       <= '0;
-      depth_q       <= 5'd1;
-      dterm_q       <= 5'd1;
+      depth_q       <= DepthRoot;
+      dterm_q       <= DepthRoot;
       expand_q      <= 1'b0;
       tlo_q         <= '0;
       par_q         <= '0;
@@ -537,8 +544,8 @@ module omu_pe #(
       cmin_q        <= '0;
       cmax_q        <= '0;
       thres_q       <= '0;
-      depth_q       <= 5'd1;
-      dterm_q       <= 5'd1;
+      depth_q       <= DepthRoot;
+      dterm_q       <= DepthRoot;
       expand_q      <= 1'b0;
       tlo_q         <= '0;
       par_q         <= '0;
@@ -626,42 +633,48 @@ module omu_pe #(
   );
 
   // ---------------------------------------------------------------------------------------
-  // Assertions and the simulation event log
+  // Events
+  // ---------------------------------------------------------------------------------------
+  always_comb begin
+    event_o = '0;
+    if (state_q == StAlloc) begin
+      event_o.valid = 1'b1;
+      event_o.kind  = expand_q ? omu_pkg::EvExpand : omu_pkg::EvCreate;
+      event_o.depth = depth_q;
+      event_o.row   = 32'(path_row_val);
+      event_o.value = expand_q ? tlo_q : '0;
+    end else if (inc_prune) begin
+      event_o.valid = 1'b1;
+      event_o.kind  = omu_pkg::EvPrune;
+      event_o.depth = depth_q;
+      event_o.row   = 32'(stk_push_data);
+      event_o.value = up_new.lo;
+    end else if (inc_refused) begin
+      event_o.valid = 1'b1;
+      event_o.kind  = omu_pkg::EvRefuse;
+      event_o.depth = depth_q;
+      event_o.row   = 32'(need_rows);
+    end
+  end
+
+  // ---------------------------------------------------------------------------------------
+  // Assertions
   // ---------------------------------------------------------------------------------------
   `OMU_ASSERT_INIT(RowsRange_A, Rows >= 2 && Rows <= (1 << 30))
-  `OMU_ASSERT_INIT(PeIdRange_A, PeId < 8)
   `OMU_ASSERT(ReqStable_A, req_valid_i && !req_ready_o && !clr_i |=>
                            req_valid_i && $stable(req_i))
   `OMU_ASSERT(RspStable_A, rsp_valid_o && !rsp_ready_i && !clr_i |=>
                            rsp_valid_o && $stable(rsp_o))
   `OMU_ASSERT(DescendPtrInRange_A,
-              state_q == StDown && w_exists && depth_q != 5'd16 && w_cur.tags != '0 |->
+              state_q == StDown && w_exists && depth_q != DepthLeaf && w_cur.tags != '0 |->
               w_cur.ptr != '0 && w_cur.ptr < 32'(Rows))
   `OMU_ASSERT(LeafHasNoChildren_A,
-              state_q == StDown && w_exists && depth_q == 5'd16 |-> w_cur.tags == '0)
+              state_q == StDown && w_exists && depth_q == DepthLeaf |-> w_cur.tags == '0)
   `OMU_ASSERT(NextUnusedInRange_A, next_unused_q >= RowCntW'(1) && next_unused_q <= RowCntW'(Rows))
   `OMU_ASSERT(AllocHasRow_A, state_q == StAlloc |-> !stk_empty || next_unused_q < RowCntW'(Rows))
   `OMU_ASSERT(NoStackOverflow_A, stk_push |-> !stk_full)
-  `OMU_ASSERT(DepthInRange_A, depth_q >= 5'd1 && depth_q <= 5'd16)
-
-`ifndef SYNTHESIS
-  import "DPI-C" function void omu_pe_event(input int pe, input int kind, input int depth,
-                                           input int row, input int value);
-  always_ff @(posedge clk_i) begin
-    if (rst_ni) begin
-      if (state_q == StAlloc) begin
-        omu_pe_event(PeId, expand_q ? omu_pkg::EvExpand : omu_pkg::EvCreate, 32'(depth_q),
-                     32'(path_row_val), expand_q ? 32'($signed(tlo_q)) : 0);
-      end
-      if (inc_prune) begin
-        omu_pe_event(PeId, omu_pkg::EvPrune, 32'(depth_q), 32'(stk_push_data),
-                     32'($signed(up_new.lo)));
-      end
-      if (inc_refused) begin
-        omu_pe_event(PeId, omu_pkg::EvRefuse, 32'(depth_q), 32'(need_rows), 0);
-      end
-    end
-  end
-`endif
+  `OMU_ASSERT(DepthInRange_A, depth_q >= DepthRoot && depth_q <= DepthLeaf)
+  // The three event sources are exclusive (one state each), so no event is lost.
+  `OMU_ASSERT(OneEventPerCycle_A, $onehot0({state_q == StAlloc, inc_prune, inc_refused}))
 
 endmodule : omu_pe

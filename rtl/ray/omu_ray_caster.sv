@@ -99,20 +99,21 @@ module omu_ray_caster #(
   logic [31:0] ns_d, ns_q;       // norm_sq
   logic        trunc_d, trunc_q;
   // Fixed point and DDA set-up
-  logic [3*FixW-1:0]   uo_d, uo_q;
-  logic [47:0]         ko_d, ko_q, ke_d, ke_q;
+  logic [3*FixW-1:0]   org_fix_d, org_fix_q;   // origin in fixed point (s.FracW per axis)
+  logic [47:0]         org_key_d, org_key_q;   // key of the origin voxel {z, y, x}
+  logic [47:0]         end_key_d, end_key_q;   // key of the end voxel
   logic [3*DeltaW-1:0] dp_d, dp_q;   // |d_i|, 1 for a zero axis
   logic [3*NW-1:0]     n_d, n_q;
   logic [2:0]          neg_d, neg_q, zero_d, zero_q, pri_d, pri_q;
   logic [3*ProdW-1:0]  prod_d, prod_q;   // prod_{j != i} |d_j|
   // Prepared ray (the walker's input slot)
   logic                prep_valid_d, prep_valid_q;
-  logic [47:0]         pko_d, pko_q, pke_d, pke_q;
-  logic [3*TW-1:0]     pt_d, pt_q;
-  logic [3*IncW-1:0]   pinc_d, pinc_q;
-  logic [DW-1:0]       pdd_d, pdd_q;
-  logic [2:0]          pneg_d, pneg_q, pzero_d, pzero_q, ppri_d, ppri_q;
-  logic                phit_d, phit_q;
+  logic [47:0]         prep_org_key_d, prep_org_key_q, prep_end_key_d, prep_end_key_q;  // keys
+  logic [3*TW-1:0]     prep_t_d, prep_t_q;       // first crossing per axis (tMax, scaled)
+  logic [3*IncW-1:0]   prep_inc_d, prep_inc_q;   // crossing increment per axis (tDelta)
+  logic [DW-1:0]       prep_dd_d, prep_dd_q;     // D = prod |d_i|: t = 1 on the crossings' scale
+  logic [2:0]          prep_neg_d, prep_neg_q, prep_zero_d, prep_zero_q, prep_pri_d, prep_pri_q;
+  logic                prep_hit_d, prep_hit_q;
   logic                prep_take;
 
   // Pulses (registered)
@@ -222,15 +223,15 @@ module omu_ray_caster #(
   always_comb begin
     for (int i = 0; i < 3; i++) begin
       dfix[(FixW+1)*i +: FixW+1] = {fx[FixW*i + FixW - 1], fx[FixW*i +: FixW]} -
-                                   {uo_q[FixW*i + FixW - 1], uo_q[FixW*i +: FixW]};
+                                   {org_fix_q[FixW*i + FixW - 1], org_fix_q[FixW*i +: FixW]};
       s_neg[i]  = dfix[(FixW+1)*i + FixW];
       s_zero[i] = dfix[(FixW+1)*i +: FixW+1] == '0;
       s_delta[DeltaW*i +: DeltaW] = s_neg[i] ? DeltaW'(-dfix[(FixW+1)*i +: FixW+1])
                                              : DeltaW'(dfix[(FixW+1)*i +: FixW+1]);
       s_dp[DeltaW*i +: DeltaW]    = s_zero[i] ? DeltaW'(1) : s_delta[DeltaW*i +: DeltaW];
       // Distance from the origin to its first border in the step direction, in voxels << FracW
-      s_n[NW*i +: NW] = s_neg[i] ? {1'b0, uo_q[FixW*i +: FracW]}
-                                 : (NW'(1) << FracW) - {1'b0, uo_q[FixW*i +: FracW]};
+      s_n[NW*i +: NW] = s_neg[i] ? {1'b0, org_fix_q[FixW*i +: FracW]}
+                                 : (NW'(1) << FracW) - {1'b0, org_fix_q[FixW*i +: FracW]};
     end
   end
 
@@ -266,9 +267,9 @@ module omu_ray_caster #(
     sq_d    = sq_q;
     ns_d    = ns_q;
     trunc_d = trunc_q;
-    uo_d    = uo_q;
-    ko_d    = ko_q;
-    ke_d    = ke_q;
+    org_fix_d    = org_fix_q;
+    org_key_d    = org_key_q;
+    end_key_d    = end_key_q;
     dp_d    = dp_q;
     n_d     = n_q;
     neg_d   = neg_q;
@@ -281,15 +282,15 @@ module omu_ray_caster #(
     rej_range_d = 1'b0;
     ray_d       = 1'b0;
     prep_valid_d = prep_valid_q && !prep_take;
-    pko_d   = pko_q;
-    pke_d   = pke_q;
-    pt_d    = pt_q;
-    pinc_d  = pinc_q;
-    pdd_d   = pdd_q;
-    pneg_d  = pneg_q;
-    pzero_d = pzero_q;
-    ppri_d  = ppri_q;
-    phit_d  = phit_q;
+    prep_org_key_d   = prep_org_key_q;
+    prep_end_key_d   = prep_end_key_q;
+    prep_t_d    = prep_t_q;
+    prep_inc_d  = prep_inc_q;
+    prep_dd_d   = prep_dd_q;
+    prep_neg_d  = prep_neg_q;
+    prep_zero_d = prep_zero_q;
+    prep_pri_d  = prep_pri_q;
+    prep_hit_d  = prep_hit_q;
 
     unique case (fe_q)
       FeIdle: begin
@@ -304,8 +305,8 @@ module omu_ray_caster #(
       end
       FeCheck: begin
         // NaN/Inf first, then the origin key range; p - o for the max-range test
-        uo_d  = fx;
-        ko_d  = fx_key;
+        org_fix_d  = fx;
+        org_key_d  = fx_key;
         dif_d = add_y;
         if (nan_in) begin
           rej_nan_d = 1'b1;
@@ -358,7 +359,7 @@ module omu_ray_caster #(
         fe_d  = FeEnd;
       end
       FeEnd: begin
-        ke_d   = fx_key;
+        end_key_d   = fx_key;
         neg_d  = s_neg;
         zero_d = s_zero;
         dp_d   = s_dp;
@@ -382,17 +383,17 @@ module omu_ray_caster #(
         if (!prep_valid_q || prep_take) begin
           prep_valid_d = 1'b1;
           ray_d        = 1'b1;
-          pko_d   = ko_q;
-          pke_d   = ke_q;
+          prep_org_key_d   = org_key_q;
+          prep_end_key_d   = end_key_q;
           for (int i = 0; i < 3; i++) begin
-            pt_d[TW*i +: TW]       = TW'(n_q[NW*i +: NW] * prod_q[ProdW*i +: ProdW]);
-            pinc_d[IncW*i +: IncW] = {prod_q[ProdW*i +: ProdW], FracW'(0)};
+            prep_t_d[TW*i +: TW]       = TW'(n_q[NW*i +: NW] * prod_q[ProdW*i +: ProdW]);
+            prep_inc_d[IncW*i +: IncW] = {prod_q[ProdW*i +: ProdW], FracW'(0)};
           end
-          pdd_d   = dp_q[0 +: DeltaW] * prod_q[0 +: ProdW];
-          pneg_d  = neg_q;
-          pzero_d = zero_q;
-          ppri_d  = pri_q;
-          phit_d  = !trunc_q;
+          prep_dd_d   = dp_q[0 +: DeltaW] * prod_q[0 +: ProdW];
+          prep_neg_d  = neg_q;
+          prep_zero_d = zero_q;
+          prep_pri_d  = pri_q;
+          prep_hit_d  = !trunc_q;
           fe_d    = FeIdle;
         end
       end
@@ -432,24 +433,24 @@ module omu_ray_caster #(
     sq_q    <= sq_d;
     ns_q    <= ns_d;
     trunc_q <= trunc_d;
-    uo_q    <= uo_d;
-    ko_q    <= ko_d;
-    ke_q    <= ke_d;
+    org_fix_q    <= org_fix_d;
+    org_key_q    <= org_key_d;
+    end_key_q    <= end_key_d;
     dp_q    <= dp_d;
     n_q     <= n_d;
     neg_q   <= neg_d;
     zero_q  <= zero_d;
     pri_q   <= pri_d;
     prod_q  <= prod_d;
-    pko_q   <= pko_d;
-    pke_q   <= pke_d;
-    pt_q    <= pt_d;
-    pinc_q  <= pinc_d;
-    pdd_q   <= pdd_d;
-    pneg_q  <= pneg_d;
-    pzero_q <= pzero_d;
-    ppri_q  <= ppri_d;
-    phit_q  <= phit_d;
+    prep_org_key_q   <= prep_org_key_d;
+    prep_end_key_q   <= prep_end_key_d;
+    prep_t_q    <= prep_t_d;
+    prep_inc_q  <= prep_inc_d;
+    prep_dd_q   <= prep_dd_d;
+    prep_neg_q  <= prep_neg_d;
+    prep_zero_q <= prep_zero_d;
+    prep_pri_q  <= prep_pri_d;
+    prep_hit_q  <= prep_hit_d;
   end
 
   // ---------------------------------------------------------------------------------------------
@@ -464,15 +465,15 @@ module omu_ray_caster #(
     .clr_i            (clr_i),
     .ray_valid_i      (prep_valid_q),
     .ray_ready_o      (dda_ready),
-    .ray_origin_key_i (pko_q),
-    .ray_end_key_i    (pke_q),
-    .ray_t_i          (pt_q),
-    .ray_inc_i        (pinc_q),
-    .ray_d_i          (pdd_q),
-    .ray_neg_i        (pneg_q),
-    .ray_zero_i       (pzero_q),
-    .ray_pri_i        (ppri_q),
-    .ray_hit_i        (phit_q),
+    .ray_origin_key_i (prep_org_key_q),
+    .ray_end_key_i    (prep_end_key_q),
+    .ray_t_i          (prep_t_q),
+    .ray_inc_i        (prep_inc_q),
+    .ray_d_i          (prep_dd_q),
+    .ray_neg_i        (prep_neg_q),
+    .ray_zero_i       (prep_zero_q),
+    .ray_pri_i        (prep_pri_q),
+    .ray_hit_i        (prep_hit_q),
     .vox_valid_o      (vox_valid_o),
     .vox_ready_i      (vox_ready_i),
     .vox_key_o        (vox_key_o),

@@ -70,9 +70,9 @@ module omu_ray_dda #(
   logic [2:0]      neg_d, neg_q, zero_d, zero_q, pri_d, pri_q;
   logic            hit_d, hit_q;
   // Output register
-  logic            ov_d, ov_q;
-  logic [47:0]     ok_d, ok_q;
-  logic            oh_d, oh_q;
+  logic            out_valid_d, out_valid_q;  // a voxel key is on vox_key_o
+  logic [47:0]     out_key_d, out_key_q;      // the voxel key {z, y, x}
+  logic            out_hit_d, out_hit_q;      // it is the end voxel of a hit ray
 
   logic [TW-1:0] tx, ty, tz, tsel;
   logic          bxy, bxz, byz;           // axis a crosses before axis b
@@ -101,7 +101,7 @@ module omu_ray_dda #(
     endcase
   end
 
-  assign adv    = !ov_q || vox_ready_i;               // the output register can take a voxel
+  assign adv    = !out_valid_q || vox_ready_i;               // the output register can take a voxel
   assign at_end = (cur_q == end_q);
   assign beyond = tsel > TW'(dd_q);
   assign finish = active_q && adv && (at_end || (!first_q && beyond));
@@ -128,23 +128,23 @@ module omu_ray_dda #(
     zero_d   = zero_q;
     pri_d    = pri_q;
     hit_d    = hit_q;
-    ov_d     = ov_q && !vox_ready_i;
-    ok_d     = ok_q;
-    oh_d     = oh_q;
+    out_valid_d     = out_valid_q && !vox_ready_i;
+    out_key_d     = out_key_q;
+    out_hit_d     = out_hit_q;
 
     if (active_q && adv) begin
       if (finish) begin
         active_d = 1'b0;
         if (hit_q) begin
-          ov_d = 1'b1;
-          ok_d = end_q;
-          oh_d = 1'b1;
+          out_valid_d = 1'b1;
+          out_key_d = end_q;
+          out_hit_d = 1'b1;
         end
       end else begin
         // Emit the current voxel as a miss and step the axis that crosses next.
-        ov_d    = 1'b1;
-        ok_d    = cur_q;
-        oh_d    = 1'b0;
+        out_valid_d    = 1'b1;
+        out_key_d    = cur_q;
+        out_hit_d    = 1'b0;
         first_d = 1'b0;
         cur_d[16*sel +: 16] = cur_next;
         t_d[TW*sel +: TW]   = tsel + TW'(inc_q[IncW*sel +: IncW]);
@@ -169,17 +169,17 @@ module omu_ray_dda #(
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       active_q <= 1'b0;
-      ov_q     <= 1'b0;
+      out_valid_q     <= 1'b0;
     end else if (clr_i) begin
       active_q <= 1'b0;
-      ov_q     <= 1'b0;
+      out_valid_q     <= 1'b0;
     end else begin
       active_q <= active_d;
-      ov_q     <= ov_d;
+      out_valid_q     <= out_valid_d;
     end
   end
 
-  // Datapath registers: meaningful only while active_q / ov_q, no reset.
+  // Datapath registers: meaningful only while active_q / out_valid_q, no reset.
   always_ff @(posedge clk_i) begin
     first_q <= first_d;
     cur_q   <= cur_d;
@@ -191,14 +191,14 @@ module omu_ray_dda #(
     zero_q  <= zero_d;
     pri_q   <= pri_d;
     hit_q   <= hit_d;
-    ok_q    <= ok_d;
-    oh_q    <= oh_d;
+    out_key_q    <= out_key_d;
+    out_hit_q    <= out_hit_d;
   end
 
-  assign vox_valid_o = ov_q;
-  assign vox_key_o   = ok_q;
-  assign vox_hit_o   = oh_q;
-  assign idle_o      = !active_q && !ov_q;
+  assign vox_valid_o = out_valid_q;
+  assign vox_key_o   = out_key_q;
+  assign vox_hit_o   = out_hit_q;
+  assign idle_o      = !active_q && !out_valid_q;
 
   // -------------------------------------------------------------------------------------------
   // Assertions

@@ -1,11 +1,14 @@
 # Copyright 2026 The OMU Authors
 # SPDX-License-Identifier: Apache-2.0
 
+# The PE testbenches log the PE's events through a tracer bound to it (omu_pe_bind.sv).
+set(OMU_PE_BIND ${CMAKE_CURRENT_SOURCE_DIR}/omu_pe_bind.sv)
+
 # The PE against its C++ model and OctoMap, 16384 rows per bank (room for the busiest
 # octant of the real scans in ray semantics).
 omu_add_tb(test_pe TOP omu_pe
   SOURCES test_pe.cpp test_pe_octomap.cpp
-  ARGS -GRows=16384
+  ARGS -GRows=16384 ${OMU_PE_BIND}
   LIBS omu_model omu_ref)
 target_compile_definitions(test_pe PRIVATE OMU_PE_ROWS=16384 OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
 target_include_directories(test_pe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -13,7 +16,7 @@ target_include_directories(test_pe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The PE with a tiny memory: memory-full behaviour and row reuse.
 omu_add_tb(test_pe_memfull TOP omu_pe
   SOURCES test_pe_memfull.cpp
-  ARGS -GRows=64
+  ARGS -GRows=64 ${OMU_PE_BIND}
   LIBS omu_model)
 target_compile_definitions(test_pe_memfull PRIVATE OMU_PE_ROWS=64)
 target_include_directories(test_pe_memfull PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -50,7 +50,7 @@ void bind_cycle_counter(const uint64_t* cycle) { state().cycle = cycle; }
 
 }  // namespace omu::events
 
-// DPI-C import of the RTL (rtl/pe/omu_pe.sv). Called at the clock edge of the event.
+// DPI-C import of the RTL (rtl/pe/omu_pe_tracer.sv). Called at the clock edge of the event.
 extern "C" void omu_pe_event(int pe, int kind, int depth, int row, int value) {
   using namespace omu::events;
   auto& s = state();

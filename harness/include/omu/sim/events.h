@@ -1,10 +1,11 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// The prune/expand event log. The RTL reports every prune, expand, path creation and
-// refused update through the DPI-C function omu_pe_event() (simulation only). The log is
-// kept in memory for tests and printed when enabled (env OMU_EVENTS=1 or set_print(true));
-// both switches work at run time, in the middle of a simulation.
+// The prune/expand event log. Each PE reports every prune, expand, path creation and refused
+// update on its event port; omu_pe_tracer (rtl/pe/omu_pe_tracer.sv, simulation only) passes
+// it on through the DPI-C function omu_pe_event(). The log is kept in memory for tests and
+// printed when enabled (env OMU_EVENTS=1 or set_print(true)); both switches work at run
+// time, in the middle of a simulation.
 #pragma once
 
 #include <cstdint>
