@@ -19,6 +19,9 @@ package omu_pkg;
 
   localparam int unsigned TreeDepth   = 16;  // OctoMap tree depth
   localparam int unsigned KeyW        = 16;  // key bits per axis
+  // One PE per first-level octant: the key's top bit per axis selects the PE, so the count is
+  // fixed by the tree, not a design choice (a different count needs another partition).
+  localparam int unsigned NumPes      = 8;
   localparam int unsigned NumBanks    = 8;   // banks per PE = children per node
   localparam int unsigned WordW       = 64;  // node word width
   localparam int unsigned LogOddsW    = 16;
@@ -76,10 +79,68 @@ package omu_pkg;
   localparam int unsigned PeReqW = 2 + 1 + 3 * KeyW;                  // 51
   localparam int unsigned PeRspW = 2 + 2 + DepthW + LogOddsW + WordW;  // 89
 
-  // Event kinds reported to the simulation event log (omu_pe_event DPI call).
-  localparam int EvPrune  = 0;
-  localparam int EvExpand = 1;
-  localparam int EvCreate = 2;
-  localparam int EvRefuse = 3;
+  // Host command FIFO entry (omu_cmd_dispatch): a kind and a 96-bit payload whose layout
+  // depends on the kind. Payload bits a kind does not use are 0.
+  localparam logic [2:0] CmdPoint = 3'd0;  // a point for the ray caster
+  localparam logic [2:0] CmdVoxel = 3'd1;  // a direct voxel update
+  localparam logic [2:0] CmdQuery = 3'd2;  // a voxel query
+  localparam logic [2:0] CmdRead  = 3'd3;  // a node-word readback
+  localparam logic [2:0] CmdClear = 3'd4;  // clear the map (no payload)
+
+  typedef struct packed {
+    logic [31:0] z;  // float32 bit patterns, metres, world frame
+    logic [31:0] y;
+    logic [31:0] x;
+  } cmd_point_t;
+
+  typedef struct packed {
+    logic [46:0] zero;
+    logic        hit;  // 1 = occupied (hit), 0 = free (miss)
+    key_t        key;
+  } cmd_voxel_t;
+
+  typedef struct packed {
+    logic [47:0] zero;
+    key_t        key;
+  } cmd_query_t;
+
+  typedef struct packed {
+    logic [57:0] zero;
+    logic [2:0]  pe;
+    logic [2:0]  bank;
+    logic [31:0] row;
+  } cmd_read_t;
+
+  typedef union packed {
+    cmd_point_t point;
+    cmd_voxel_t voxel;
+    cmd_query_t query;
+    cmd_read_t  read;
+  } cmd_payload_t;
+
+  typedef struct packed {
+    logic [2:0]   kind;  // Cmd*
+    cmd_payload_t payload;
+  } cmd_t;
+
+  // $bits(cmd_t) as a plain number, for the FIFO width (see PeReqW); checked by
+  // omu_cmd_dispatch.
+  localparam int unsigned CmdW = 3 + 96;
+
+  // PE events (omu_pe event_o, logged by omu_pe_tracer in simulation): a prune, an expansion,
+  // a created path node, a refused update. At most one per cycle.
+  localparam logic [1:0] EvPrune  = 2'd0;
+  localparam logic [1:0] EvExpand = 2'd1;
+  localparam logic [1:0] EvCreate = 2'd2;
+  localparam logic [1:0] EvRefuse = 2'd3;
+
+  typedef struct packed {
+    logic              valid;
+    logic [1:0]        kind;   // Ev*
+    logic [DepthW-1:0] depth;  // depth of the node pruned / expanded / created, or of the walk
+    logic [31:0]       row;    // row freed (prune), taken (expand, create), rows needed (refuse)
+    logodds_t          value;  // log-odds of the node: after the prune, of the expanded node
+                               // (expand); 0 for create and refuse
+  } pe_event_t;
 
 endpackage : omu_pkg

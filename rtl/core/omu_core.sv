@@ -14,6 +14,9 @@
 // stall counter counts those cycles); nothing is dropped.
 // Queries and reads: one may be outstanding at a time (cmd_ready_o is low for the next query
 // or read until its response was taken); the response comes back on rsp_*.
+// clr_i (soft reset) is a synchronous clear of everything: queues, PEs (empty map, counters
+// 0), the outstanding response, the dispatch and stall counters; a command or response
+// handshaking in that cycle is dropped.
 //
 // The root of the octree (depth 0) is not stored: it exists when any PE root exists and its
 // value is the max of the PE roots (OctoMap's inner-node rule). OctoMap would prune the root
@@ -23,14 +26,15 @@
 `include "omu_assert.svh"
 
 module omu_core #(
-  parameter int unsigned NumPes = 8,
   parameter int unsigned Rows = 4096,
   parameter int unsigned QueueDepth = 4,
   parameter int unsigned CntW = 48,
+  localparam int unsigned NumPes = omu_pkg::NumPes,  // one per first-level octant
   localparam int unsigned RowCntW = $clog2(Rows + 1)
 ) (
   input  logic                  clk_i,
   input  logic                  rst_ni,
+  input  logic                  clr_i,         // synchronous clear (soft reset)
 
   input  omu_pkg::logodds_t     cfg_hit_i,
   input  omu_pkg::logodds_t     cfg_miss_i,
@@ -124,6 +128,10 @@ module omu_core #(
       pending_q        <= 1'b0;
       rsp_pe_q         <= '0;
       cnt_dispatched_q <= '0;
+    end else if (clr_i) begin
+      pending_q        <= 1'b0;
+      rsp_pe_q         <= '0;
+      cnt_dispatched_q <= '0;
     end else begin
       pending_q     <= pending_d;
       rsp_pe_q      <= rsp_pe_d;
@@ -137,12 +145,13 @@ module omu_core #(
   // ---------------------------------------------------------------------------------------
   // Queues and PEs
   // ---------------------------------------------------------------------------------------
-  omu_pkg::word_t    pe_root_word [NumPes];
+  omu_pkg::node_t    pe_root_word [NumPes];
   logic [NumPes-1:0] pe_root_valid;
 
   for (genvar p = 0; p < NumPes; p++) begin : gen_pe
     logic [ReqW-1:0] q_out_bits;
     omu_pkg::pe_rsp_t pe_rsp_s;
+    omu_pkg::pe_event_t pe_event;
     logic [CntW-1:0] stall_q;
 
     omu_fifo #(
@@ -151,7 +160,7 @@ module omu_core #(
     ) u_queue (
       .clk_i,
       .rst_ni,
-      .clr_i       (1'b0),
+      .clr_i,
       .in_valid_i  (q_in_valid[p]),
       .in_ready_o  (q_in_ready[p]),
       .in_data_i   (cmd_i),
@@ -167,11 +176,11 @@ module omu_core #(
 
     omu_pe #(
       .Rows(Rows),
-      .PeId(p),
       .CntW(CntW)
     ) u_pe (
       .clk_i,
       .rst_ni,
+      .clr_i,
       .cfg_hit_i,
       .cfg_miss_i,
       .cfg_clamp_min_i,
@@ -195,11 +204,23 @@ module omu_core #(
       .cnt_refused_o (cnt_refused_o[p*CntW +: CntW]),
       .cnt_busy_o    (cnt_busy_o[p*CntW +: CntW]),
       .rows_used_o   (rows_used_o[p*RowCntW +: RowCntW]),
-      .rows_hwm_o    (rows_hwm_o[p*RowCntW +: RowCntW])
+      .rows_hwm_o    (rows_hwm_o[p*RowCntW +: RowCntW]),
+      .event_o       (pe_event)
+    );
+
+    // The simulation event log of PE p (empty in synthesis).
+    omu_pe_tracer #(
+      .PeId(p)
+    ) u_tracer (
+      .clk_i,
+      .rst_ni,
+      .event_i (pe_event)
     );
 
     always_ff @(posedge clk_i or negedge rst_ni) begin
       if (!rst_ni) begin
+        stall_q <= '0;
+      end else if (clr_i) begin
         stall_q <= '0;
       end else if (stall[p]) begin
         stall_q <= stall_q + CntW'(1);
@@ -213,14 +234,14 @@ module omu_core #(
   // ---------------------------------------------------------------------------------------
   // Root (depth 0): derived from the PE roots
   // ---------------------------------------------------------------------------------------
-  logic [omu_pkg::LogOddsW-1:0] root_max;
-  logic                         root_have;
+  omu_pkg::logodds_t root_max;
+  logic              root_have;
   always_comb begin
     root_max = '0;
     root_have = 1'b0;
     for (int unsigned p = 0; p < NumPes; p++) begin
-      if (pe_root_valid[p] && (!root_have || $signed(pe_root_word[p][15:0]) > $signed(root_max))) begin
-        root_max = pe_root_word[p][15:0];
+      if (pe_root_valid[p] && (!root_have || pe_root_word[p].lo > root_max)) begin
+        root_max = pe_root_word[p].lo;
         root_have = 1'b1;
       end
     end
@@ -236,11 +257,12 @@ module omu_core #(
 
   assign idle_o = (&pe_idle) && !(|q_out_valid) && !pending_q;
 
-  `OMU_ASSERT_INIT(EightPes_A, NumPes == 8)
   `OMU_ASSERT_INIT(ReqWidth_A, ReqW == $bits(omu_pkg::pe_req_t))
   `OMU_ASSERT_INIT(RspWidth_A, RspW == $bits(omu_pkg::pe_rsp_t))
-  `OMU_ASSERT(CmdStable_A, cmd_valid_i && !cmd_ready_o |=> cmd_valid_i && $stable(cmd_i))
-  `OMU_ASSERT(RspStable_A, rsp_valid_o && !rsp_ready_i |=> rsp_valid_o && $stable(rsp_o))
+  `OMU_ASSERT(CmdStable_A, cmd_valid_i && !cmd_ready_o && !clr_i |=>
+                           cmd_valid_i && $stable(cmd_i))
+  `OMU_ASSERT(RspStable_A, rsp_valid_o && !rsp_ready_i && !clr_i |=>
+                           rsp_valid_o && $stable(rsp_o))
   `OMU_ASSERT(OneResponder_A, $onehot0(pe_rsp_valid))
   `OMU_ASSERT(RspOnlyWhenPending_A, |pe_rsp_valid |-> pending_q && pe_rsp_valid[rsp_pe_q])
 

@@ -26,12 +26,15 @@ namespace omu::tb {
 template <class V>
 class RayDriver {
  public:
-  RayDriver(Dut<V>& dut, const Pattern& pat, uint64_t seed, unsigned frac_w, TieRule tie)
+  // reset = false: take the DUT over in the state it is in (e.g. after a clr_i pulse), which
+  // must be idle with nothing on the output.
+  RayDriver(Dut<V>& dut, const Pattern& pat, uint64_t seed, unsigned frac_w, TieRule tie, bool reset = true)
       : dut_(dut), src_(pat.src), sink_(pat.sink), dice_(seed), model_(frac_w, tie) {
     dut_->pt_valid_i = 0;
     dut_->vox_ready_i = 0;
+    dut_->clr_i = 0;
     set_cfg(RayConfig{});
-    dut_.reset();
+    if (reset) dut_.reset();
   }
 
   struct Item {
