@@ -8,7 +8,8 @@
 #   checks.sta_asic_sdc       constraints/check/run_sta.sh: constraints/omu_asic.sdc read by
 #                             OpenSTA against omu_top's generic netlist. It takes the netlist of
 #                             `make synth` (<build>/synth/) when that is newer than the RTL, else
-#                             synthesizes its own into <build>/checks/sta/synth/ (minutes)
+#                             synthesizes its own into <build>/checks/sta/synth/ (minutes). It
+#                             fails if any flop has an asynchronous reset other than rst_ni
 #   checks.docs_paths         scripts/check_doc_paths.py: every repository path written in
 #                             backticks in README.md and docs/*.md exists
 # Each writes its files under <build>/checks/.
@@ -31,7 +32,7 @@ add_test(NAME checks.sta_asic_sdc
           ${CMAKE_BINARY_DIR}/synth/omu_top_generic.json ${_omu_checks_dir}/sta)
 set_tests_properties(checks.sta_asic_sdc PROPERTIES
   LABELS checks TIMEOUT 2400 COST 2000
-  ENVIRONMENT "OMU_STA_SYNTH_DIR=${_omu_checks_dir}/sta/synth")
+  ENVIRONMENT "OMU_STA_SYNTH_DIR=${_omu_checks_dir}/sta/synth;OMU_STA_ONLY_RST_NI=1")
 
 add_test(NAME checks.docs_paths
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_doc_paths.py

@@ -1,3 +1,6 @@
+// Copyright 2026 The OMU Authors
+// SPDX-License-Identifier: Apache-2.0
+//
 // OMU RTL file list: the one source of truth for what is compiled, in order.
 // Read by Verilator (-f), by CMake (verilate SOURCES) and by the Yosys scripts.
 // Paths are relative to the repository root. Packages first.

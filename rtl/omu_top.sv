@@ -19,9 +19,10 @@
 // response (push registers), so back-pressure reaches the AXI write channel; nothing is
 // dropped. This module only instantiates the blocks and wires them.
 //
-// Semantics: ray semantics (OctoMap insertRay per point, in order). Scan semantics (per-scan
-// dedup, occupied wins) slots in between the ray caster and the scheduler, delimited by
-// CTRL.begin_scan / CTRL.end_scan, which this version only records (STATUS.scan_open).
+// Semantics: ray semantics (OctoMap insertRay per point, in order). CTRL.begin_scan /
+// CTRL.end_scan set and clear STATUS.scan_open; the datapath does not act on them (scan
+// semantics, per-scan dedup with occupied winning, would sit between the ray caster and the
+// scheduler).
 //
 // Soft reset (CTRL.soft_reset): a synchronous clear of the datapath (command FIFO, ray caster,
 // scheduler, queues, PEs: the map is emptied, the PE counters restart), driven by the
