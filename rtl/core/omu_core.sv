@@ -145,7 +145,7 @@ module omu_core #(
   // ---------------------------------------------------------------------------------------
   // Queues and PEs
   // ---------------------------------------------------------------------------------------
-  omu_pkg::node_t    pe_root_word [NumPes];
+  omu_pkg::word_t    pe_root_word [NumPes];  // node_t words (Yosys: no arrays of structs)
   logic [NumPes-1:0] pe_root_valid;
 
   for (genvar p = 0; p < NumPes; p++) begin : gen_pe
@@ -236,12 +236,14 @@ module omu_core #(
   // ---------------------------------------------------------------------------------------
   omu_pkg::logodds_t root_max;
   logic              root_have;
+  // The log-odds of a node word: node_t.lo, its low LogOddsW bits.
   always_comb begin
     root_max = '0;
     root_have = 1'b0;
     for (int unsigned p = 0; p < NumPes; p++) begin
-      if (pe_root_valid[p] && (!root_have || pe_root_word[p].lo > root_max)) begin
-        root_max = pe_root_word[p].lo;
+      if (pe_root_valid[p] &&
+          (!root_have || $signed(pe_root_word[p][omu_pkg::LogOddsW-1:0]) > root_max)) begin
+        root_max = pe_root_word[p][omu_pkg::LogOddsW-1:0];
         root_have = 1'b1;
       end
     end
