@@ -70,26 +70,73 @@ TEST(PeMemFull, RefusesWhenFullAndKeepsTheMap) {
   pe.expect_memory_equal();
 }
 
+// An update inside a pruned node expands it: one new row per level below the node. With fewer
+// rows free than that, the RTL refuses the update (cnt_refused_o, overflow_o, a REFUSE event
+// naming the pruned node and the rows it needs) and changes nothing; an update that needs no
+// more rows than are free is still applied.
 TEST(PeMemFull, ExpansionRefusedInsideAFullMap) {
   omu::Dut<Vomu_pe> dut;
   Pe pe(dut, kRows);
-  // Prune a depth-14 block to one leaf, then fill the rest of the memory.
+  // A 4x4x4 block driven to the miss clamp prunes to one node at depth 14.
   const Key b{0x1000, 0x1000, 0x1000};
   for (int r = 0; r < 6; ++r)
     for (unsigned i = 0; i < 64; ++i)
       pe.update(Key{uint16_t(b.x + (i & 3)), uint16_t(b.y + ((i >> 2) & 3)), uint16_t(b.z + (i >> 4))}, false);
   pe.drain();
-  ASSERT_EQ(pe.query(b).depth, 14);
+  const omu::QueryResult pruned = pe.query(b);
+  ASSERT_EQ(pruned.depth, 14);
+  // Fill the memory to exactly one free row: disjoint paths (14 rows each) while more than 14
+  // rows are free, then a path that leaves key_at(1)'s at the depth where it needs all but one
+  // of the rest (flipping bit j of a key branches off at depth 16 - j: j new rows).
   unsigned i = 1;
-  while (dut->rows_used_o + 14 <= kRows) {
-    pe.update(key_at(i++), true);
+  while (dut->rows_used_o + 14 < kRows) {
+    ASSERT_EQ(pe.update(key_at(i++), true), omu::UpdateResult::kApplied);
     pe.drain();
   }
   const unsigned free_rows = kRows - dut->rows_used_o;
-  ASSERT_LT(free_rows, 14u);
-  // Expanding the pruned depth-14 node needs 2 rows.
-  const auto res = pe.update(Key{uint16_t(b.x + 1), b.y, b.z}, true);
-  EXPECT_EQ(res, free_rows >= 2 ? omu::UpdateResult::kApplied : omu::UpdateResult::kRefused);
+  ASSERT_GE(free_rows, 1u);
+  ASSERT_LE(free_rows, 14u);
+  if (free_rows > 1) {
+    Key k = key_at(1);
+    k.x ^= uint16_t(1u << (free_rows - 1));
+    ASSERT_EQ(pe.update(k, true), omu::UpdateResult::kApplied);
+    pe.drain();
+  }
+  ASSERT_EQ(kRows - dut->rows_used_o, 1u) << "the fill must leave exactly one free row";
+  ASSERT_EQ(dut->cnt_refused_o, 0u);
+  ASSERT_FALSE(dut->overflow_o);
+  const unsigned used = dut->rows_used_o;
+  const uint64_t expands = dut->cnt_expands_o;
+
+  // A hit inside the pruned block: expanding the depth-14 node needs 2 rows, 1 is free.
+  const Key inside{uint16_t(b.x + 1), b.y, b.z};
+  omu::events::clear();
+  pe.update(inside, true);
+  pe.drain();
+  EXPECT_EQ(dut->cnt_refused_o, 1u) << "the RTL did not count the refused expansion";
+  EXPECT_TRUE(dut->overflow_o);
+  EXPECT_EQ(dut->rows_used_o, used);
+  EXPECT_EQ(dut->cnt_expands_o, expands);
+  ASSERT_EQ(omu::events::log().size(), 1u);
+  const omu::events::Event e = omu::events::log().front();
+  EXPECT_EQ(e.kind, omu::events::Kind::kRefuse) << omu::events::to_string(e);
+  EXPECT_EQ(e.depth, 14) << omu::events::to_string(e);
+  EXPECT_EQ(e.row, 2) << "rows needed: " << omu::events::to_string(e);
+  const omu::QueryResult after = pe.query(inside);
+  EXPECT_EQ(after.depth, 14);  // still the pruned node, unchanged
+  EXPECT_EQ(after.lo, pruned.lo);
+
+  // The free row still takes an update that needs one: a new depth-15 node under key_at(1).
+  Key one = key_at(1);
+  one.y ^= 2;
+  EXPECT_EQ(pe.update(one, true), omu::UpdateResult::kApplied);
+  pe.drain();
+  EXPECT_EQ(dut->cnt_refused_o, 1u);
+  EXPECT_EQ(dut->rows_used_o, kRows);
+  // Full now; the expansion is refused again.
+  pe.update(inside, true);
+  pe.drain();
+  EXPECT_EQ(dut->cnt_refused_o, 2u);
   pe.expect_memory_equal();
 }
 
