@@ -27,9 +27,9 @@
 // Soft reset (CTRL.soft_reset): a synchronous clear of the datapath (command FIFO, ray caster,
 // scheduler, queues, PEs: the map is emptied, the PE counters restart), driven by the
 // register file's one-cycle pulse, so the datapath is in its reset state from the edge after
-// that pulse on (where an asynchronous reset from that pulse would have put it too). The
-// register file, its configuration and the global counters (omu_status) are kept. rst_ni is
-// the only asynchronous reset.
+// that pulse on (where an asynchronous reset from that pulse would have put it too). It also
+// aborts an open scan (STATUS.scan_open). The register file, its configuration and the global
+// counters (omu_status) are kept. rst_ni is the only asynchronous reset.
 `include "omu_assert.svh"
 
 module omu_top #(
@@ -244,6 +244,7 @@ module omu_top #(
   omu_status u_status (
     .clk_i,
     .rst_ni,
+    .clr_i             (dp_clr),
     .begin_scan_i      (reg2hw.ctrl.begin_scan),
     .end_scan_i        (reg2hw.ctrl.end_scan),
     .err_i             (reg2hw.err),

@@ -4,10 +4,18 @@
 // omu_status: the global status, error sources and counters of omu_top for the register file
 // (docs/registers.md): STATUS, the ERR set pulses, CYCLES,
 // POINTS_ACCEPTED, POINTS_REJECTED, RAYS, and the PEs' overflow-flag clear when software
-// clears ERR.overflow. Reset by rst_ni only: a soft reset keeps all of it.
+// clears ERR.overflow. A soft reset (clr_i) aborts an open scan and keeps everything else:
+// the counters and flags here are reset by rst_ni only.
+//
+// STATUS.idle is "not busy and no scan open" (docs/registers.md): between CTRL.begin_scan and
+// CTRL.end_scan the scan is not complete, so STATUS.idle stays 0 even while the datapath has
+// nothing to do; STATUS.busy is the datapath alone.
 //
 // Ports (all in the clk_i domain, sampled at its rising edge)
-//   begin_scan_i, end_scan_i    CTRL pulses; STATUS.scan_open is only recorded
+//   clr_i                       CTRL.soft_reset pulse: clears STATUS.scan_open (a begin_scan
+//                               in the same write opens a new scan after it)
+//   begin_scan_i, end_scan_i    CTRL pulses; STATUS.scan_open records them (end_scan wins
+//                               over a begin_scan in the same write)
 //   err_i                       ERR as the register file holds it
 //   cfg_qe_i                    one bit per configuration register, its write pulse
 //   point_valid_i, point_ready_i   the POINT_Z push handshake (a point accepted)
@@ -23,6 +31,7 @@ module omu_status #(
 ) (
   input  logic                                  clk_i,
   input  logic                                  rst_ni,
+  input  logic                                  clr_i,
 
   input  logic                                  begin_scan_i,
   input  logic                                  end_scan_i,
@@ -67,6 +76,7 @@ module omu_status #(
       points_rej_q   <= '0;
       rays_q         <= '0;
     end else begin
+      if (clr_i)        scan_open_q <= 1'b0;
       if (begin_scan_i) scan_open_q <= 1'b1;
       if (end_scan_i)   scan_open_q <= 1'b0;
       overflow_any_q <= |pe_overflow_i;
@@ -85,7 +95,7 @@ module omu_status #(
     status_o.cmd_fifo_empty = cmd_empty_i;
     status_o.error          = |err_i;
     status_o.scan_open      = scan_open_q;
-    status_o.idle           = idle_i;
+    status_o.idle           = idle_i && !scan_open_q;
     status_o.busy           = !idle_i;
 
     err_set_o.point_nan_set        = rej_nan_i;
