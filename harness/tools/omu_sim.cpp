@@ -111,8 +111,8 @@ void add_flags(CLI::App& app, Options& o, Flags& f) {
   app.description(
       "Streams a point cloud through the verilated OMU accelerator (omu_top, driven through the host\n"
       "driver over AXI4-Lite), checks the map against OctoMap and reports simulated cycles.");
-  app.footer("Exit status: 0 success, 1 mismatch against OctoMap / refused updates / hardware error,\n"
-             "2 bad usage or bad input.");
+  app.footer("Exit status: 0 success, 1 mismatch against OctoMap / refused updates / hardware error /\n"
+             "RTL assertion failure / AXI4-Lite protocol error, 2 bad usage or bad input.");
   app.get_formatter()->column_width(24);
   f.input_opt = app.add_option("INPUT", o.input,
                                ".graph (OctoMap ScanGraph), .pcd, .ply (one scan), .txt/.list\n"
@@ -664,7 +664,8 @@ void fill_figures(const Options& o, const Workload& w, const omu::HwCounters& ac
   }
 }
 
-// The verdict: exit status 1 for mismatches, refused updates or a fired assertion.
+// The verdict: exit status 1 for mismatches, refused updates, a fired assertion or an AXI4-Lite
+// protocol error.
 void decide_result(omu::SimReport& r) {
   std::vector<std::string> fails;
   if (r.mismatches) fails.push_back(fmt::format("{} mismatches against OctoMap", r.mismatches));
@@ -672,7 +673,12 @@ void decide_result(omu::SimReport& r) {
     fails.push_back(fmt::format("{} updates refused: a PE memory is full (PE_ROWS_HWM reached {} rows); rebuild with "
                                 "more rows: cmake -DOMU_SIM_ROWS=<N>",
                                 r.refused, kBuiltRows));
-  if (r.assertion_error) fails.push_back("an RTL assertion fired (see the simulator's messages above)");
+  if (r.assertion_error)
+    fails.push_back(fmt::format("{} RTL assertion failure{} (the simulator printed which above)", r.assertion_failures,
+                                r.assertion_failures == 1 ? "" : "s"));
+  if (r.protocol_errors)
+    fails.push_back(fmt::format("{} AXI4-Lite protocol error{} seen by the bus model (first: {})", r.protocol_errors,
+                                r.protocol_errors == 1 ? "" : "s", r.first_protocol_error));
   if (!fails.empty()) {
     r.exit_code = kExitMismatch;
     r.result = "FAIL: " + fails[0];
@@ -741,7 +747,11 @@ int run(const Options& o) {
 
   fill_figures(o, w, d.acc, fin, r);
   r.hw_errors = drv.errors().to_string();
-  r.assertion_error = sess.dut().error();
+  const omu::HarnessErrors he = sess.harness_errors();
+  r.assertion_error = he.assertions > 0;
+  r.assertion_failures = he.assertions;
+  r.protocol_errors = he.protocol;
+  r.first_protocol_error = he.first_protocol;
   r.sim_wall_s = d.sim_wall;
   decide_result(r);
   r.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();

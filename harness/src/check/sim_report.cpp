@@ -82,6 +82,10 @@ std::string format_text(const SimReport& r) {
                                              join(r.pe_refused, "{}")));
   line("tree", fmt::format("{} nodes (OctoMap size()), {} leaves (getNumLeafNodes())", r.nodes, r.leaves));
   line("hw errors", r.hw_errors + (r.assertion_error ? "; RTL ASSERTION FIRED" : ""));
+  if (r.assertion_failures || r.protocol_errors)
+    line("SIMULATION", fmt::format("{} RTL assertion failures, {} AXI4-Lite protocol errors{}", r.assertion_failures,
+                                   r.protocol_errors,
+                                   r.first_protocol_error.empty() ? "" : " (first: " + r.first_protocol_error + ")"));
   if (r.checked) {
     line(fmt::format("check ({})", r.check).c_str(),
          fmt::format("{} voxels compared through QUERY_* (front door), {} leaves compared through the readback "
@@ -172,6 +176,9 @@ std::string format_json(const SimReport& r) {
   j["leaves"] = r.leaves;
   j["hw_errors"] = r.hw_errors;
   j["assertion_error"] = r.assertion_error;
+  j["assertion_failures"] = r.assertion_failures;
+  j["protocol_errors"] = r.protocol_errors;
+  j["first_protocol_error"] = r.first_protocol_error;
   j["checked"] = r.checked;
   j["checks_run"] = r.checks_run;
   j["voxels_compared"] = r.voxels_compared;

@@ -54,6 +54,9 @@ struct SimReport {
   uint64_t nodes = 0, leaves = 0;    // the accelerator's tree as OctoMap's size() / getNumLeafNodes()
   std::string hw_errors = "none";    // ERR flags at the end
   bool assertion_error = false;      // an RTL assertion fired
+  uint64_t assertion_failures = 0;   // how many ($error calls of the RTL's assertions)
+  uint64_t protocol_errors = 0;      // AXI4-Lite protocol errors the bus model saw
+  std::string first_protocol_error;  // the first of those, with its cycle ("" if none)
 
   // Check against OctoMap (quantised parameters, fed the model's keys).
   bool checked = false;

@@ -6,7 +6,9 @@
 // It owns the Verilator context and model, drives clk_i/rst_ni, optionally writes an FST
 // trace named after the run (env OMU_TRACE=1, or trace=true; the name defaults to
 // omu::run_defaults().name, which omu_tb sets to the running test's), counts cycles, and turns
-// assertion failures ($error/$fatal under --assert) into a queryable error().
+// assertion failures ($error/$fatal under --assert) into a queryable error() and
+// error_count(). Verilator's random initial state is seeded from the run seed
+// (omu::run_defaults().rand_seed, omu/sim/run.h), so a run seed replays the initial state too.
 //
 // Timing convention: a testbench sets inputs, may call eval() to settle combinational
 // outputs (e.g. a ready that depends on valid), then calls tick(). tick() produces one
@@ -33,10 +35,13 @@ template <class Model>
 class Dut {
  public:
   explicit Dut(std::string name = run_defaults().name, bool trace = trace_requested())
-      : name_(std::move(name)), ctx_(std::make_unique<VerilatedContext>()) {
+      : name_(std::move(name)), ctx_(std::make_unique<VerilatedContext>()),
+        seed_(run_defaults().rand_seed) {
     ctx_->fatalOnError(false);  // assertion failures set gotError() instead of abort()
     ctx_->randReset(2);         // randomise uninitialised state (reset bugs show up)
-    ctx_->randSeed(static_cast<int>(run_defaults().rand_seed & 0x7fffffff));
+    // Re-seeds Verilator's (thread-local) random stream: the model built next, and every
+    // --x-assign unique value it draws later, follow this seed only.
+    ctx_->randSeed(verilator_seed(seed_));
     ctx_->traceEverOn(true);    // so that start_trace() works at any time
     model_ = std::make_unique<Model>(ctx_.get(), "TOP");
     if (trace) open_trace();
@@ -112,6 +117,11 @@ class Dut {
   uint64_t cycle() const { return cycle_; }
   // True once any assertion or $error fired.
   bool error() const { return ctx_->gotError(); }
+  // How many assertion failures / $error calls so far.
+  uint64_t error_count() const { return static_cast<uint64_t>(ctx_->errorCount()); }
+  // The run seed of this Dut and the Verilator randSeed derived from it.
+  uint64_t seed() const { return seed_; }
+  int verilator_rand_seed() const { return ctx_->randSeed(); }
   const std::string& name() const { return name_; }
 
  private:
@@ -137,6 +147,7 @@ class Dut {
 
   std::string name_;
   std::unique_ptr<VerilatedContext> ctx_;
+  uint64_t seed_;
   std::unique_ptr<Model> model_;
   std::unique_ptr<VerilatedFstC> fst_;
   std::string trace_path_;

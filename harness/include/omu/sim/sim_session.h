@@ -9,9 +9,16 @@
 // Include after the verilated model's header (e.g. "Vomu_top.h"); link omu_vsim, omu_check
 // and omu_driver. dut() gives the simulation itself (traces, per-cycle work via
 // bus().set_tick_hook()).
+//
+// Besides the checks, the session watches the simulation itself: RTL assertion failures
+// (Verilator's $error count; the Dut keeps simulating) and the AXI4-Lite protocol errors the
+// bus model saw on the slave's responses. harness_errors() reports both; every user fails its
+// run when they are not zero (the system tests' TopHarness in its destructor, omu-sim with
+// exit status 1).
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +31,27 @@
 #include "omu/check/sim_check.h"
 
 namespace omu {
+
+// What went wrong in the simulation apart from the checks' verdicts.
+struct HarnessErrors {
+  uint64_t assertions = 0;          // RTL assertion failures ($error calls)
+  uint64_t protocol = 0;            // AXI4-Lite protocol errors seen by the bus model
+  std::string first_protocol;       // the first of those, with its cycle
+
+  bool ok() const { return assertions == 0 && protocol == 0; }
+  // "" when ok(), else one line naming both counts.
+  std::string summary() const {
+    if (ok()) return "";
+    std::string s;
+    if (assertions)
+      s += std::to_string(assertions) + " RTL assertion failure(s) (the simulator printed which above)";
+    if (protocol) {
+      if (!s.empty()) s += "; ";
+      s += std::to_string(protocol) + " AXI4-Lite protocol error(s) seen by the bus model (first: " + first_protocol + ")";
+    }
+    return s;
+  }
+};
 
 template <class Model>
 class SimSession {
@@ -92,6 +120,16 @@ class SimSession {
   }
   MemoryCheck check_memory() { return omu::check_memory(*drv_, mirror_.model()); }
   MapCheck check_map(const MapCheckOptions& opt = {}) { return omu::check_map(*drv_, mirror_, opt); }
+
+  // The simulation's own failures so far (see the top of this file).
+  HarnessErrors harness_errors() const {
+    HarnessErrors e;
+    e.assertions = dut_.error_count();
+    if (e.assertions == 0 && dut_.error()) e.assertions = 1;  // an error that was not counted ($stop)
+    e.protocol = bus_.protocol_errors();
+    e.first_protocol = bus_.first_protocol_error();
+    return e;
+  }
 
   Dut<Model>& dut() { return dut_; }
   VerilatedAxiLite<Model>& bus() { return bus_; }
