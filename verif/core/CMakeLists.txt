@@ -6,5 +6,4 @@ omu_add_tb(test_core TOP omu_core
   SOURCES test_core.cpp
   PARAMS Rows=4096
   LIBS omu_model omu_ref)
-target_compile_definitions(test_core PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
 target_include_directories(test_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/verif/pe)

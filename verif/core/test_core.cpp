@@ -113,7 +113,8 @@ TEST(Core, QueriesSeeEarlierUpdatesAndClearIsOrdered) {
 
 TEST(Core, RealScanAllOctants) {
   // OctoMap's scan.dat (embedded), ray semantics at 0.2 m, first 400 k updates in order.
-  const auto scans = omu::ref::load_scan_dat(std::string(OMU_REPO_DATA) + "/scan.dat.bz2");
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const auto scans = omu::ref::load_scan_dat(dat);
   const auto ups = omu::ref::ray_updates(scans, 0.2, -1, -1, 400000);
   omu::Dut<Vomu_core> dut;
   Core core(dut, kRows);

@@ -7,9 +7,8 @@
 function(omu_add_host_test name)
   cmake_parse_arguments(HT "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${HT_SOURCES})
-  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${HT_LIBS})
+  target_link_libraries(${name} PRIVATE omu_tb_data GTest::gtest GTest::gtest_main ${HT_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
   if(NOT HT_TIMEOUT)
     set(HT_TIMEOUT 300)
   endif()
@@ -28,9 +27,9 @@ target_compile_definitions(test_omu_sim PRIVATE OMU_SIM_BIN="$<TARGET_FILE:omu-s
   OMU_SIM_ROWS=$<TARGET_PROPERTY:omu-sim,OMU_PARAM_ROWS>
   OMU_REPO_ROOT="${CMAKE_SOURCE_DIR}")
 
-# The OctoMap reference library (loaders, ray streams, Reference, compare). Tests that use
-# shared/data skip when OMU_DATA is unset or the file is missing; the embedded
-# data/scan.dat.bz2 is always there.
+# The OctoMap reference library (loaders, ray streams, Reference, compare). Tests that read a
+# data set follow verif/common/data.h: skipped with the reason when it is missing, a failure
+# with CI=true.
 omu_add_host_test(test_octomap_ref SOURCES test_octomap_ref.cpp LIBS omu_ref TIMEOUT 120)
 
 # The virtual range sensor of the benchmarks (harness/src/scangen/scangen.cpp, omu-scangen).
@@ -38,3 +37,9 @@ omu_add_host_test(test_octomap_ref SOURCES test_octomap_ref.cpp LIBS omu_ref TIM
 if(TARGET omu_scangen)
   omu_add_host_test(test_scangen SOURCES test_scangen.cpp LIBS omu_scangen TIMEOUT 60)
 endif()
+
+# Exact replay: runs test_top's TopReplay.Fingerprint with the replay line it prints and
+# compares the fingerprints (the test seed reproduces the stimulus and Verilator's initial state).
+omu_add_host_test(test_replay SOURCES test_replay.cpp TIMEOUT 300)
+add_dependencies(test_replay test_top)
+target_compile_definitions(test_replay PRIVATE OMU_TEST_TOP_BIN="$<TARGET_FILE:test_top>")

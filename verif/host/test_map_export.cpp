@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "data.h"
 #include "omu/io/map_export.h"
 #include "omu/io/readers.h"
 #include "omu/check/sim_check.h"
@@ -30,7 +31,7 @@ struct Built {
 // The first n points of the embedded scan.dat through the model and OctoMap.
 std::unique_ptr<Built> build(size_t n) {
   auto b = std::make_unique<Built>(16384);
-  const auto scans = omu::read_scans(std::string(OMU_REPO_DATA) + "/scan.dat.bz2");
+  const auto scans = omu::read_scans(omu::tb::data_dir(omu::tb::DataSet::kRepo) + "/scan.dat.bz2");
   const auto& s = scans.at(0);
   b->mirror.set_origin(s.origin[0], s.origin[1], s.origin[2]);
   for (size_t i = 0; i < n && i < s.points.size(); ++i) b->mirror.point(s.points[i][0], s.points[i][1], s.points[i][2]);
@@ -52,6 +53,7 @@ std::string bt_bytes(const octomap::OcTree& t) {
 }
 
 TEST(MapExport, LeavesDepthsValuesEqualOctomap) {
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
   const auto b = build(6000);
   const octomap::OcTree& ref = b->mirror.ref().tree();
   uint64_t pruned_leaves = 0;
@@ -87,6 +89,7 @@ TEST(MapExport, LeavesDepthsValuesEqualOctomap) {
 }
 
 TEST(MapExport, FilesReadBackWithOctomap) {
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
   const auto b = build(3000);
   const octomap::OcTree& ref = b->mirror.ref().tree();
   const auto tree = omu::leaves_to_octree(b->leaves, 0.2, b->mirror.config().params);

@@ -18,6 +18,7 @@
 #include <tuple>
 #include <vector>
 
+#include "data.h"
 #include "omu/ref/octomap_ref.h"
 
 namespace {
@@ -27,22 +28,14 @@ using omu::ref::Reference;
 using omu::ref::Scan;
 using omu::ref::VoxelUpdate;
 
-bool file_exists(const std::string& p) { return std::ifstream(p).good(); }
 
-// Path of a file under shared/data, or "" (the caller skips) when OMU_DATA is unset or the file
-// is missing.
-std::string shared_data(const std::string& rel) {
-  const char* d = std::getenv("OMU_DATA");
-  if (!d || !*d) return "";
-  const std::string p = std::string(d) + "/" + rel;
-  return file_exists(p) ? p : "";
-}
+// A file under the shared data sets, or return from the test (skipped, or failed with CI=true:
+// verif/common/data.h).
+#define REQUIRE_SHARED(var, rel) OMU_REQUIRE_DATA(var, omu::tb::DataSet::kShared, rel)
+// The embedded scan, which scan_dat() and applied() load: first line of every test using them.
+#define REQUIRE_SCAN_DAT() OMU_REQUIRE_DATA(scan_dat_path_, omu::tb::DataSet::kRepo, "scan.dat.bz2")
 
-#define REQUIRE_SHARED(var, rel)                                                          \
-  const std::string var = shared_data(rel);                                               \
-  if (var.empty()) GTEST_SKIP() << "OMU_DATA unset or " << (rel) << " missing under it"
-
-std::string repo_scan_dat() { return std::string(OMU_REPO_DATA) + "/scan.dat.bz2"; }
+std::string repo_scan_dat() { return omu::tb::data_dir(omu::tb::DataSet::kRepo) + "/scan.dat.bz2"; }
 
 // Loaded once: the embedded scan (88,206 points).
 const std::vector<Scan>& scan_dat() {
@@ -115,6 +108,7 @@ std::string error_of(F&& f) {
 // ---------------------------------------------------------------------------------------------
 
 TEST(Loaders, EmbeddedScanDat) {
+  REQUIRE_SCAN_DAT();
   const auto& s = scan_dat();
   ASSERT_EQ(s.size(), 1u);
   EXPECT_EQ(s[0].points.size(), 88206u);
@@ -134,6 +128,7 @@ TEST(Loaders, EmbeddedScanDat) {
 }
 
 TEST(Loaders, SharedScanDatEqualsEmbedded) {
+  REQUIRE_SCAN_DAT();
   REQUIRE_SHARED(p, "octomap/scan.dat.bz2");
   const auto s = omu::ref::load_scans(p);
   ASSERT_EQ(s.size(), 1u);
@@ -266,6 +261,7 @@ TEST(LoaderErrors, MalformedScanDat) {
 // ---------------------------------------------------------------------------------------------
 
 TEST(RayUpdates, MatchesDirectComputeRayKeys) {
+  REQUIRE_SCAN_DAT();
   const auto& scans = scan_dat();
   omu::ref::RayStats st;
   const auto ups = omu::ref::ray_updates(scans, 0.2, 0, -1, 0, &st);
@@ -298,6 +294,7 @@ TEST(RayUpdates, MatchesDirectComputeRayKeys) {
 }
 
 TEST(RayUpdates, OctantFilterAndLimit) {
+  REQUIRE_SCAN_DAT();
   const auto& scans = scan_dat();
   const auto all = omu::ref::ray_updates(scans, 0.2, 0, -1, 0);
   size_t sum = 0;
@@ -323,6 +320,7 @@ TEST(RayUpdates, OctantFilterAndLimit) {
 // The set view of the ray stream equals OctoMap's own insertPointCloud update sets (scan
 // semantics: occupied wins), with and without a max range.
 TEST(RayUpdates, SetsMatchOctomapComputeUpdate) {
+  REQUIRE_SCAN_DAT();
   const auto& scans = scan_dat();
   for (double maxrange : {-1.0, 10.0}) {
     omu::ref::RayStats st;
@@ -486,6 +484,7 @@ const Applied& applied() {
 }
 
 TEST(Reference, SameStreamTwiceGivesIdenticalTrees) {
+  REQUIRE_SCAN_DAT();
   const Applied& a = applied();
   Reference again = Reference::quantized(0.2, test_params());
   again.apply(a.ups);
@@ -506,6 +505,7 @@ TEST(Reference, SameStreamTwiceGivesIdenticalTrees) {
 }
 
 TEST(Reference, QuantizedValuesStayOnTheFixedPointGrid) {
+  REQUIRE_SCAN_DAT();
   const Applied& a = applied();
   ASSERT_GT(a.ref.leaves(), 1000u);
   size_t off_grid = 0;
@@ -517,6 +517,7 @@ TEST(Reference, QuantizedValuesStayOnTheFixedPointGrid) {
 }
 
 TEST(Reference, NodeCountsAndLeafKeys) {
+  REQUIRE_SCAN_DAT();
   const Applied& a = applied();
   uint64_t nodes = 0, leaves = 0;
   for (int o = 0; o < 8; ++o) {
@@ -542,6 +543,7 @@ TEST(Reference, NodeCountsAndLeafKeys) {
 }
 
 TEST(Reference, QueryMatchesSearch) {
+  REQUIRE_SCAN_DAT();
   const Applied& a = applied();
   const octomap::OcTree& t = a.ref.tree();
   // Every leaf, queried at its first and last voxel, is found at its depth with its value.
@@ -594,6 +596,7 @@ std::vector<omu::Leaf> dut_leaves_of(const Reference& r, int octant) {
 }
 
 TEST(CompareLeaves, SelfMatchAndPlantedMismatches) {
+  REQUIRE_SCAN_DAT();
   const Applied& a = applied();
   const int o = a.octant;
   const uint64_t nodes = a.ref.octant_stats(o).nodes;

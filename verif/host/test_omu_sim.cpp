@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "data.h"
 #include "omu/io/map_export.h"
 #include "omu/ref/octomap_ref.h"
 #include "omu/io/readers.h"
@@ -149,13 +150,14 @@ TEST(OmuSim, FlagEqualsValue) {
 // -------------------------------------------------------------------------------------------
 
 TEST(OmuSim, BadInputFiles) {
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
   TempDir dir;
   const omu::PointScan s = small_scan(300, {0, 0, 0}, 1);
   omu::write_pcd(dir.path("full.pcd"), s, true);
   omu::write_ply(dir.path("full.ply"), s, true);
   omu::test::truncate_copy(dir.path("full.pcd"), dir.path("cut.pcd"), 0.5);
   omu::test::truncate_copy(dir.path("full.ply"), dir.path("cut.ply"), 0.5);
-  omu::test::truncate_copy(std::string(OMU_REPO_DATA) + "/scan.dat.bz2", dir.path("cut.dat.bz2"), 0.3);
+  omu::test::truncate_copy(dat, dir.path("cut.dat.bz2"), 0.3);
   for (const char* e : {"empty.pcd", "empty.ply", "empty.graph", "empty.dat", "empty.txt"}) write_file(dir.path(e), "");
   write_file(dir.path("bad.pcd"), "garbage\n");
   write_file(dir.path("bad.ply"), "garbage\n");
@@ -196,13 +198,6 @@ TEST(OmuSim, BadInputFiles) {
   };
   for (const char* m : {"missing.ply", "missing.txt", "missing.dat", "missing.dat.bz2"})
     cases.push_back({q(dir.path(m)), m, "cannot open"});
-  if (const char* d = std::getenv("OMU_DATA")) {
-    const std::string g = std::string(d) + "/octomap/spherical_scan.graph";
-    if (std::ifstream(g).good()) {
-      omu::test::truncate_copy(g, dir.path("cut.graph"), 0.7);
-      cases.push_back({q(dir.path("cut.graph")), "cut.graph", "truncated .graph"});
-    }
-  }
   write_file(dir.path("empty.dat.bz2"), "");
   cases.push_back({q(dir.path("empty.dat.bz2")), "empty.dat.bz2", "empty file"});
   write_file(dir.path("short.pcd"), "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\n"
@@ -217,6 +212,19 @@ TEST(OmuSim, BadInputFiles) {
     EXPECT_NE(r.err.find(c.msg), std::string::npos) << r.err;
     EXPECT_TRUE(r.out.empty()) << "no report for bad input: " << r.out;
   }
+}
+
+// A real .graph cut short (the shared data set).
+TEST(OmuSim, BadInputTruncatedRealGraph) {
+  OMU_REQUIRE_DATA(g, omu::tb::DataSet::kShared, "octomap/spherical_scan.graph");
+  TempDir dir;
+  omu::test::truncate_copy(g, dir.path("cut.graph"), 0.7);
+  const auto r = sim(dir, q(dir.path("cut.graph")));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("omu-sim: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cut.graph"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("truncated .graph"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << "no report for bad input: " << r.out;
 }
 
 // -------------------------------------------------------------------------------------------
@@ -262,19 +270,21 @@ TEST(OmuSim, UpdatesEndToEndWithExportAndJson) {
                         "nodes", "leaves", "checks_run", "voxels_compared", "leaves_compared", "mismatches",
                         "query_mismatches", "structure_mismatches", "value_mismatches", "count_mismatches",
                         "counter_mismatches", "octomap_nodes", "octomap_leaves", "trace_first_cycle", "trace_end_cycle",
-                        "exit_code"})
+                        "assertion_failures", "protocol_errors", "exit_code"})
     EXPECT_TRUE(j.contains(k) && j[k].is_number_integer()) << k << " in\n" << j.dump(2);
   for (const char* k : {"resolution", "clock_ghz", "cycles_per_update", "time_s", "scans_per_s", "frames_per_s_320x240",
                         "updates_per_s", "wall_s", "sim_wall_s"})
     EXPECT_TRUE(j.contains(k) && j[k].is_number()) << k << " in\n" << j.dump(2);
   for (const char* k : {"input", "format", "mode", "check", "scan_range", "hw_errors", "ot", "bt", "trace", "trace_event",
-                        "result"})
+                        "first_protocol_error", "result"})
     EXPECT_TRUE(j.contains(k) && j[k].is_string()) << k << " in\n" << j.dump(2);
   for (const char* k : {"pe_busy", "pe_updates", "pe_noops", "pe_prunes", "pe_expands", "pe_refused", "pe_stall",
                         "rows_used", "rows_now"})
     EXPECT_TRUE(j.contains(k) && j[k].is_array() && j[k].size() == 8) << k << " in\n" << j.dump(2);  // 8 PEs
   EXPECT_TRUE(j.value("max_range", nlohmann::json(0)).is_null());
   EXPECT_TRUE(j.value("assertion_error", true) == false && j.value("checked", false) == true);
+  EXPECT_EQ(j.value("assertion_failures", -1), 0);
+  EXPECT_EQ(j.value("protocol_errors", -1), 0);
   ASSERT_TRUE(j.contains("per_scan") && j["per_scan"].is_array() && j["per_scan"].size() == 1);
   EXPECT_EQ(j["per_scan"][0].value("voxel_updates", 0u), ups.size());
   EXPECT_TRUE(j.contains("octomap_own_raycast") && j["octomap_own_raycast"].is_null());  // no points: not run

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "data.h"
 #include "omu/ref/octomap_ref.h"
 #include "omu/io/readers.h"
 #include "sim_test_util.h"
@@ -51,13 +52,6 @@ void expect_same_points(const PointScan& a, const PointScan& b) {
   for (int k = 0; k < 3; ++k) EXPECT_EQ(a.origin[k], b.origin[k]);
 }
 
-std::string data_file(const std::string& rel) {
-  const char* d = std::getenv("OMU_DATA");
-  if (!d) return {};
-  const std::string p = std::string(d) + "/" + rel;
-  return fs::exists(p) ? p : std::string();
-}
-
 // -------------------------------------------------------------------------------------------
 // Good input
 // -------------------------------------------------------------------------------------------
@@ -92,18 +86,18 @@ TEST(Readers, ScanRange) {
 
 TEST(Readers, EmbeddedScanDat) {
   size_t total = 0;
-  const auto scans = omu::read_scans(std::string(OMU_REPO_DATA) + "/scan.dat.bz2", {}, &total);
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const auto scans = omu::read_scans(dat, {}, &total);
   ASSERT_EQ(scans.size(), 1u);
   EXPECT_EQ(total, 1u);
   EXPECT_EQ(scans[0].points.size(), 88206u);  // data/README.md
   EXPECT_EQ(scans[0].origin, (std::array<float, 3>{0, 0, 0}));
-  const auto ref = omu::ref::load_scan_dat(std::string(OMU_REPO_DATA) + "/scan.dat.bz2");
+  const auto ref = omu::ref::load_scan_dat(dat);
   EXPECT_EQ(scans[0].points.back()[0], ref[0].points[88205].x());
 }
 
 TEST(Readers, SphericalScanGraph) {
-  const std::string g = data_file("octomap/spherical_scan.graph");
-  if (g.empty()) GTEST_SKIP() << "OMU_DATA/octomap/spherical_scan.graph not available";
+  OMU_REQUIRE_DATA(g, omu::tb::DataSet::kShared, "octomap/spherical_scan.graph");
   size_t total = 0;
   const auto scans = omu::read_scans(g, {}, &total);
   const auto ref = omu::ref::load_graph(g);
@@ -120,8 +114,7 @@ TEST(Readers, SphericalScanGraph) {
 }
 
 TEST(Readers, MultiScanGraphRange) {
-  const std::string g = data_file("3dtk_dat/3dtk_dat_3scans_registered.graph");
-  if (g.empty()) GTEST_SKIP() << "OMU_DATA 3DTK graph not available";
+  OMU_REQUIRE_DATA(g, omu::tb::DataSet::kShared, "3dtk_dat/3dtk_dat_3scans_registered.graph");
   size_t total = 0;
   const auto all = omu::read_scans(g, {}, &total);
   ASSERT_EQ(total, 3u);
@@ -295,15 +288,15 @@ TEST(ReadersBadInput, Truncated) {
       expect_error([&] { omu::read_scans(cut); }, {cut});
     }
   }
-  const std::string g = data_file("octomap/spherical_scan.graph");
-  if (!g.empty()) {
-    const std::string cut = dir.path("cut.graph");
-    omu::test::truncate_copy(g, cut, 0.5);
-    expect_error([&] { omu::read_scans(cut); }, {cut, "truncated"});
-  }
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
   const std::string bz = dir.path("cut.dat.bz2");
-  omu::test::truncate_copy(std::string(OMU_REPO_DATA) + "/scan.dat.bz2", bz, 0.5);
+  omu::test::truncate_copy(dat, bz, 0.5);
   expect_error([&] { omu::read_scans(bz); }, {bz, "truncated"});
+  // The real .graph last: without the shared data the test is skipped here (data.h).
+  OMU_REQUIRE_DATA(g, omu::tb::DataSet::kShared, "octomap/spherical_scan.graph");
+  const std::string cut = dir.path("cut.graph");
+  omu::test::truncate_copy(g, cut, 0.5);
+  expect_error([&] { omu::read_scans(cut); }, {cut, "truncated"});
 }
 
 TEST(ReadersBadInput, Malformed) {

@@ -14,6 +14,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "data.h"
 #include "omu/scangen/scangen.h"
 
 namespace sg = omu::scangen;
@@ -255,9 +256,7 @@ TEST(ScanGen, PresetsHaveThePapersShape) {
 }
 
 TEST(ScanGen, Fr079PresetOnTheRealMap) {
-  const char* data = std::getenv("OMU_DATA");
-  const std::string path = std::string(data ? data : "") + "/octomap_dataset_maps/fr_079.bt";
-  if (!data || ::access(path.c_str(), R_OK) != 0) GTEST_SKIP() << "no " << path;
+  OMU_REQUIRE_DATA(path, omu::tb::DataSet::kShared, "octomap_dataset_maps/fr_079.bt");
   const auto map = sg::load_map(path);
   auto p = *sg::preset("fr079");
   sg::PathInfo info;

@@ -11,7 +11,6 @@ omu_add_tb(test_pe TOP omu_pe
   PARAMS Rows=16384
   ARGS ${OMU_PE_BIND}
   LIBS omu_model omu_ref)
-target_compile_definitions(test_pe PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
 target_include_directories(test_pe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The PE with a tiny memory: memory-full behaviour and row reuse.

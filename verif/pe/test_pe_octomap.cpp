@@ -206,31 +206,21 @@ void run_real(const std::vector<omu::ref::Scan>& scans, double max_range, size_t
 
 TEST(PeOctomap, RealScanDat) {
   // OctoMap's example scan (embedded in the repo, BSD): 88,206 points, one scan, 0.2 m.
-  const auto scans = omu::ref::load_scan_dat(std::string(OMU_REPO_DATA) + "/scan.dat.bz2");
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const auto scans = omu::ref::load_scan_dat(dat);
   run_real(scans, -1, 0, "scan.dat 0.2 m");
 }
 
-std::string shared_data(const char* rel) {
-  const char* d = std::getenv("OMU_DATA");
-  if (!d) return "";
-  std::string p = std::string(d) + "/" + rel;
-  FILE* f = std::fopen(p.c_str(), "rb");
-  if (!f) return "";
-  std::fclose(f);
-  return p;
-}
-
 TEST(PeOctomap, Real3dtkFirstScan) {
-  const std::string p = shared_data("3dtk_dat/3dtk_dat_3scans_registered.graph");
-  if (p.empty()) GTEST_SKIP() << "OMU_DATA unset or 3DTK graph missing";
-  // The whole scan needs more than 16384 rows in its busiest octant: stream its first 400 k
-  // updates (the full-size case is a memory-full test in test_pe_memfull).
+  OMU_REQUIRE_DATA(p, omu::tb::DataSet::kShared, "3dtk_dat/3dtk_dat_3scans_registered.graph");
+  // The whole scan needs more than 16384 rows in its busiest octant (19,697: docs/integration.md,
+  // scripts/synth_rows.py --scan): stream its first 400 k updates. What a PE does when its
+  // memory is full is tested on a 64-row PE (test_pe_memfull.cpp), not with this scan.
   run_real(omu::ref::load_graph(p, 1), 30.0, 400000, "3dtk scan 0 0.2 m maxrange 30");
 }
 
 TEST(PeOctomap, Real7ScenesTwoFrames) {
-  const std::string p = shared_data("7scenes_tsdf_fusion/7scenes_10frames_sub4.graph");
-  if (p.empty()) GTEST_SKIP() << "OMU_DATA unset or 7-Scenes graph missing";
+  OMU_REQUIRE_DATA(p, omu::tb::DataSet::kShared, "7scenes_tsdf_fusion/7scenes_10frames_sub4.graph");
   run_real(omu::ref::load_graph(p, 2), -1, 0, "7-Scenes frames 0-1 0.05 m", 0.05);
 }
 

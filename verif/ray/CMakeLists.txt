@@ -7,7 +7,6 @@
 add_executable(test_ray_vs_octomap test_ray_vs_octomap.cpp test_ray_model.cpp)
 target_link_libraries(test_ray_vs_octomap PRIVATE omu_model omu_ref omu_tb)
 target_include_directories(test_ray_vs_octomap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_ray_vs_octomap PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
 gtest_discover_tests(test_ray_vs_octomap
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   PROPERTIES TIMEOUT 300 ENVIRONMENT "OMU_DATA=${OMU_DATA_DIR}"
@@ -19,7 +18,6 @@ omu_add_tb(test_ray_caster TOP omu_ray_caster
   SOURCES test_ray_caster.cpp
   LIBS omu_model omu_ref)
 target_include_directories(test_ray_caster PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_ray_caster PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
 
 # The same testbench on another parameter set: FracW 16, ties to the higher axis.
 omu_add_tb(test_ray_caster_f16 TOP omu_ray_caster
@@ -27,4 +25,3 @@ omu_add_tb(test_ray_caster_f16 TOP omu_ray_caster
   PARAMS FracW=16 TieRule=0
   LIBS omu_model omu_ref)
 target_include_directories(test_ray_caster_f16 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_ray_caster_f16 PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")

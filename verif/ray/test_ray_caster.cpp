@@ -14,7 +14,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -320,7 +319,8 @@ TEST_F(RayCasterTest, PerPointCost) {
 // Real data: the first points of the embedded scan (sensor at the voxel corner 0,0,0)
 // ---------------------------------------------------------------------------------------------
 TEST_F(RayCasterTest, ScanDatPrefixMatchesModel) {
-  const auto scans = omu::ref::load_scan_dat(std::string(OMU_REPO_DATA) + "/scan.dat.bz2");
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const auto scans = omu::ref::load_scan_dat(dat);
   Driver drv(dut, patterns::both_random(10, 10), 9, kFracW, kTie);
   const auto& s = scans.front();
   const float o[3] = {s.origin.x(), s.origin.y(), s.origin.z()};
@@ -362,15 +362,14 @@ TEST_F(RayCasterTest, RealScanThroughput) {
   const bool full = full_env && *full_env && std::string(full_env) != "0";
   const size_t lim = full ? ~size_t(0) : 4000;
   const size_t scans = full ? 0 : 1;
-  const auto dat = omu::ref::load_scan_dat(std::string(OMU_REPO_DATA) + "/scan.dat.bz2");
+  OMU_REQUIRE_DATA(fdat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const auto dat = omu::ref::load_scan_dat(fdat);
   scan_run(dut, dat, 5.0f, 0.0f, lim, "scan.dat 0.2 m");
   scan_run(dut, dat, 10.0f, 0.0f, lim, "scan.dat 0.1 m");
-  const char* d = std::getenv("OMU_DATA");
-  if (!d || !*d) GTEST_SKIP() << "OMU_DATA unset: 3DTK / 7-Scenes part skipped";
-  const std::string f3 = std::string(d) + "/3dtk_dat/3dtk_dat_3scans_registered.graph";
-  const std::string f7 = std::string(d) + "/7scenes_tsdf_fusion/7scenes_10frames_sub4.graph";
-  if (std::ifstream(f3).good()) scan_run(dut, omu::ref::load_graph(f3, scans), 5.0f, 30.0f, lim, "3dtk 0.2 m mr30");
-  if (std::ifstream(f7).good()) scan_run(dut, omu::ref::load_graph(f7, scans), 20.0f, 0.0f, lim, "7scenes 0.05 m");
+  OMU_REQUIRE_DATA(f3, omu::tb::DataSet::kShared, "3dtk_dat/3dtk_dat_3scans_registered.graph");
+  scan_run(dut, omu::ref::load_graph(f3, scans), 5.0f, 30.0f, lim, "3dtk 0.2 m mr30");
+  OMU_REQUIRE_DATA(f7, omu::tb::DataSet::kShared, "7scenes_tsdf_fusion/7scenes_10frames_sub4.graph");
+  scan_run(dut, omu::ref::load_graph(f7, scans), 20.0f, 0.0f, lim, "7scenes 0.05 m");
 }
 
 }  // namespace

@@ -16,14 +16,13 @@
 //                         only enforced for the default
 //   OMU_RAY_TIE=<0|1|2>   model tie rule (TieRule), default 1 (kLargerDeltaFirst)
 //   OMU_RAY_EXAMPLES=<n>  examples printed per category (default 3)
-//   OMU_DATA=<dir>        the shared datasets (3DTK, 7-Scenes, spherical_scan); skipped if unset
+//   OMU_DATA=<dir>        the shared datasets (3DTK, 7-Scenes, spherical_scan): verif/common/data.h
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <initializer_list>
 #include <limits>
 #include <random>
@@ -354,13 +353,6 @@ TEST(RayVsOctomap, RandomRays01And005) {
 // ---------------------------------------------------------------------------------------------
 // Real scans
 // ---------------------------------------------------------------------------------------------
-std::string shared_data(const char* rel) {
-  const char* d = std::getenv("OMU_DATA");
-  if (!d || !*d) return {};
-  const std::string p = std::string(d) + "/" + rel;
-  return std::filesystem::exists(p) ? p : std::string{};
-}
-
 Stats run_scans(const std::string& label, const std::vector<omu::ref::Scan>& scans, double res, float max_range) {
   Comparer cmp(res, max_range);
   EXPECT_TRUE(cmp.exact_scale());
@@ -384,55 +376,83 @@ Stats run_scans(const std::string& label, const std::vector<omu::ref::Scan>& sca
 constexpr double kScanBound = 3e-3;
 
 TEST(RayVsOctomap, ScanDat) {
-  const auto scans = omu::ref::load_scan_dat(std::string(OMU_REPO_DATA) + "/scan.dat.bz2");
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const auto scans = omu::ref::load_scan_dat(dat);
   print_header();
   for (double res : {0.2, 0.1, 0.05}) check(run_scans("scan.dat", scans, res, 0.0f), kScanBound);
 }
 
 TEST(RayVsOctomap, Scans3dtk) {
-  const std::string f = shared_data("3dtk_dat/3dtk_dat_3scans_registered.graph");
-  if (f.empty()) GTEST_SKIP() << "OMU_DATA unset or 3DTK graph missing";
+  OMU_REQUIRE_DATA(f, omu::tb::DataSet::kShared, "3dtk_dat/3dtk_dat_3scans_registered.graph");
   const auto scans = omu::ref::load_graph(f);
   print_header();
   for (double res : {0.2, 0.1}) check(run_scans("3dtk", scans, res, 30.0f), kScanBound);
 }
 
 TEST(RayVsOctomap, Scans7Scenes) {
-  const std::string f = shared_data("7scenes_tsdf_fusion/7scenes_10frames_sub4.graph");
-  if (f.empty()) GTEST_SKIP() << "OMU_DATA unset or 7-Scenes graph missing";
+  OMU_REQUIRE_DATA(f, omu::tb::DataSet::kShared, "7scenes_tsdf_fusion/7scenes_10frames_sub4.graph");
   const auto scans = omu::ref::load_graph(f);
   print_header();
   for (double res : {0.05, 0.1}) check(run_scans("7scenes", scans, res, 0.0f), kScanBound);
 }
 
 TEST(RayVsOctomap, SphericalScan) {
-  const std::string f = shared_data("octomap/spherical_scan.graph");
-  if (f.empty()) GTEST_SKIP() << "OMU_DATA unset or spherical_scan.graph missing";
+  OMU_REQUIRE_DATA(f, omu::tb::DataSet::kShared, "octomap/spherical_scan.graph");
   const auto scans = omu::ref::load_graph(f);
   print_header();
   for (double res : {0.2, 0.1, 0.05}) check(run_scans("spherical", scans, res, 0.0f), kScanBound);
 }
 
-// The per-ray OctoMap loop of this test is the project's reference: on scan.dat its
-// concatenated stream equals omu::ref::ray_updates (ray semantics).
+// The reference's ray updates against OctoMap's own insertRay: one OcTree built with
+// insertRay(origin, point, max_range) per point, in order, and one built by applying
+// omu::ref::ray_updates with updateNode, both with the hardware's quantised parameters. The two
+// must be the same tree node for node (structure, keys, depths) with bit-identical log-odds.
+// (The Comparer above casts with computeRayKeys itself; this ties the stream the PE, core and
+// top tests feed to OctoMap's own insertRay.)
 TEST(RayVsOctomap, PerRayReferenceEqualsRayUpdates) {
-  const auto scans = omu::ref::load_scan_dat(std::string(OMU_REPO_DATA) + "/scan.dat.bz2");
-  for (double mr : {-1.0, 10.0}) {
-    const auto stream = omu::ref::ray_updates(scans, 0.2, mr, -1, 0);
-    octomap::OcTree tree(0.2);
-    octomap::KeyRay kr;
-    std::vector<omu::ref::VoxelUpdate> mine;
-    rt::RefRay rr;
-    for (const auto& s : scans)
-      for (size_t i = 0; i < s.points.size(); ++i) {
-        rt::octomap_cast(tree, s.origin, s.points[i], mr, kr, &rr);
-        if (rr.rejected || rr.too_long) continue;
-        for (const Key& k : rr.keys) mine.push_back({k, false});
-        if (rr.hit) mine.push_back({rr.end_key, true});
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const auto scans = omu::ref::load_scan_dat(dat);
+  for (double res : {0.2, 0.1})
+    for (double mr : {-1.0, 10.0}) {
+      SCOPED_TRACE(testing::Message() << "res " << res << " max range " << mr);
+      omu::ref::Reference own = omu::ref::Reference::quantized(res, omu::default_params());
+      omu::ref::Reference ref = omu::ref::Reference::quantized(res, omu::default_params());
+      octomap::OcTree& t_own = own.tree();
+      uint64_t inserted = 0, refused = 0;
+      for (const auto& s : scans)
+        for (size_t i = 0; i < s.points.size(); ++i) {
+          if (t_own.insertRay(s.origin, s.points[i], mr)) ++inserted;
+          else ++refused;
+        }
+      omu::ref::RayStats st;
+      ref.apply(omu::ref::ray_updates(scans, res, mr, -1, 0, &st));
+      const octomap::OcTree& t_ref = ref.tree();
+      EXPECT_EQ(st.rays, inserted);
+      EXPECT_EQ(st.rejected, refused);
+      // Node for node, in the tree iterator's order (depth first, every inner node too).
+      uint64_t nodes = 0, differ = 0;
+      auto a = t_own.begin_tree(), ae = t_own.end_tree();
+      auto b = t_ref.begin_tree(), be = t_ref.end_tree();
+      for (; a != ae && b != be; ++a, ++b, ++nodes) {
+        if (a.getDepth() == b.getDepth() && a.getKey() == b.getKey() && a->getLogOdds() == b->getLogOdds() &&
+            t_own.nodeHasChildren(&*a) == t_ref.nodeHasChildren(&*b))
+          continue;
+        if (++differ <= 5)
+          ADD_FAILURE() << "node " << nodes << ": insertRay depth " << a.getDepth() << " key (" << a.getKey()[0]
+                        << "," << a.getKey()[1] << "," << a.getKey()[2] << ") log-odds " << a->getLogOdds()
+                        << ", reference depth " << b.getDepth() << " key (" << b.getKey()[0] << ","
+                        << b.getKey()[1] << "," << b.getKey()[2] << ") log-odds " << b->getLogOdds();
       }
-    ASSERT_EQ(mine.size(), stream.size());
-    EXPECT_TRUE(mine == stream);
-  }
+      EXPECT_TRUE(a == ae && b == be) << "the trees have different node counts";
+      EXPECT_EQ(differ, 0u);
+      EXPECT_EQ(t_own.size(), t_ref.size());
+      EXPECT_GT(nodes, 1000u);
+      EXPECT_TRUE(t_own == t_ref) << "octomap::OcTree::operator== disagrees";
+      std::printf("[ray] insertRay vs ray_updates, scan.dat %.1f m, max range %g: %llu rays (%llu refused), "
+                  "%llu nodes, %llu differ\n",
+                  res, mr, (unsigned long long)inserted, (unsigned long long)refused, (unsigned long long)nodes,
+                  (unsigned long long)differ);
+    }
 }
 
 }  // namespace

@@ -7,5 +7,4 @@ omu_add_tb(test_top TOP omu_top
   PARAMS Rows=8192
   LIBS omu_check omu_driver omu_model omu_ref
   TIMEOUT 900)
-target_compile_definitions(test_top PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
 target_include_directories(test_top PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

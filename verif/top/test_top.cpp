@@ -5,13 +5,16 @@
 // the ray caster, scheduler and PEs against the bit-exact AccelModel and OctoMap (every leaf
 // queried through the query registers, the whole tree through the readback window), and the
 // error paths: NaN/out-of-range points, illegal addresses, back-pressure, soft reset in the
-// middle of a scan.
+// middle of a scan. Every TopHarness fails its test when an RTL assertion fires or the bus model
+// sees an AXI4-Lite protocol error (top_harness.h); TopHarnessChecks.* prove that it does.
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "omu/driver/omu_regs.h"
 #include "tb.h"
@@ -36,7 +39,7 @@ omu::ref::Scan load_first_scan(const std::string& path, size_t max_points = 0) {
   return s;
 }
 
-std::string scan_dat() { return std::string(OMU_REPO_DATA) + "/scan.dat.bz2"; }
+using omu::tb::DataSet;
 
 TEST(Top, IdentityAndParameters) {
   TopHarness h(kRows);
@@ -52,8 +55,9 @@ TEST(Top, IdentityAndParameters) {
 
 // The main system test: OctoMap's scan.dat (embedded), the first points through everything.
 TEST(Top, RealScanMatchesModelAndOctomap) {
+  OMU_REQUIRE_DATA(dat, DataSet::kRepo, "scan.dat.bz2");
   TopHarness h(kRows);
-  const auto s = load_first_scan(scan_dat(), 10000);
+  const auto s = load_first_scan(dat, 10000);
   const uint64_t c0 = h.drv().counters().cycles;
   h.scan(s);
   h.drv().wait_idle();
@@ -75,10 +79,9 @@ TEST(Top, RealScanMatchesModelAndOctomap) {
 
 // A real scan graph through the whole top: 7-Scenes frame 0 (Kinect, 17 k points) at 0.05 m.
 TEST(Top, Real7ScenesGraphFrame) {
-  const char* d = std::getenv("OMU_DATA");
-  if (!d) GTEST_SKIP() << "OMU_DATA unset";
-  omu::tb::TopHarness h(kRows, {}, 1, 0.05);
-  const auto s = load_first_scan(std::string(d) + "/7scenes_tsdf_fusion/7scenes_10frames_sub4.graph");
+  OMU_REQUIRE_DATA(graph, DataSet::kShared, "7scenes_tsdf_fusion/7scenes_10frames_sub4.graph");
+  omu::tb::TopHarness h(kRows, {}, omu::tb::seed(), 0.05);
+  const auto s = load_first_scan(graph);
   const uint64_t c0 = h.drv().counters().cycles;
   h.scan(s);
   h.drv().wait_idle();
@@ -99,10 +102,9 @@ TEST(Top, Real7ScenesGraphFrame) {
 }
 
 TEST(Top, SphericalGraphFullScan) {
-  const char* d = std::getenv("OMU_DATA");
-  if (!d) GTEST_SKIP() << "OMU_DATA unset";
+  OMU_REQUIRE_DATA(graph, DataSet::kShared, "octomap/spherical_scan.graph");
   TopHarness h(kRows);
-  h.scan(load_first_scan(std::string(d) + "/octomap/spherical_scan.graph"));
+  h.scan(load_first_scan(graph));
   h.expect_counters_equal();
   h.expect_memory_equal();
   h.expect_octomap_equal();
@@ -168,9 +170,10 @@ TEST_P(TopBackpressure, ScanUnderRandomAxiTiming) {
   t.b_stall = GetParam() >= 2 ? omu::Gate::percent(60) : omu::Gate::never();
   t.r_stall = GetParam() >= 2 ? omu::Gate::percent(60) : omu::Gate::never();
   t.timeout_cycles = 10000000;
+  OMU_REQUIRE_DATA(dat, DataSet::kRepo, "scan.dat.bz2");
   TopHarness h(kRows, t, seed);
   std::mt19937_64 rng(seed);
-  const auto s = load_first_scan(scan_dat(), 1500);
+  const auto s = load_first_scan(dat, 1500);
   h.set_origin(0.0f, 0.0f, 0.0f);
   for (size_t i = 0; i < s.points.size(); ++i) {
     h.point(s.points[i].x(), s.points[i].y(), s.points[i].z());
@@ -185,8 +188,9 @@ TEST_P(TopBackpressure, ScanUnderRandomAxiTiming) {
 INSTANTIATE_TEST_SUITE_P(Axi, TopBackpressure, ::testing::Values(0, 1, 2, 3));
 
 TEST(Top, SoftResetInTheMiddleOfAScan) {
+  OMU_REQUIRE_DATA(dat, DataSet::kRepo, "scan.dat.bz2");
   TopHarness h(kRows);
-  const auto s = load_first_scan(scan_dat(), 600);
+  const auto s = load_first_scan(dat, 600);
   h.set_origin(0, 0, 0);
   for (size_t i = 0; i < 300; ++i) h.drv().push_point(s.points[i].x(), s.points[i].y(), s.points[i].z());
   ASSERT_FALSE(h.drv().idle());  // still busy with the first points
@@ -240,8 +244,9 @@ TEST(Top, MemoryFullRefusesAndFlags) {
 }
 
 TEST(Top, ClearMapIsOrderedWithTheStream) {
+  OMU_REQUIRE_DATA(dat, DataSet::kRepo, "scan.dat.bz2");
   TopHarness h(kRows);
-  const auto s = load_first_scan(scan_dat(), 400);
+  const auto s = load_first_scan(dat, 400);
   h.set_origin(0, 0, 0);
   for (size_t i = 0; i < 200; ++i) h.point(s.points[i].x(), s.points[i].y(), s.points[i].z());
   h.clear_map();  // no wait: lands behind the 200 points
@@ -252,12 +257,156 @@ TEST(Top, ClearMapIsOrderedWithTheStream) {
 }
 
 TEST(Top, ConfigWriteWhileBusyIsFlagged) {
+  OMU_REQUIRE_DATA(dat, DataSet::kRepo, "scan.dat.bz2");
   TopHarness h(kRows);
-  const auto s = load_first_scan(scan_dat(), 100);
+  const auto s = load_first_scan(dat, 100);
   h.set_origin(0, 0, 0);
   for (const auto& p : s.points) h.drv().push_point(p.x(), p.y(), p.z());
   h.bus().write32(omu::regs::kOccThres, 0);
   EXPECT_TRUE(h.drv().errors().write_while_busy());
+}
+
+// ---------------------------------------------------------------------------------------------
+// STATUS against the register map (docs/registers.md): STATUS.idle is "not busy and no scan
+// open", STATUS.busy is the datapath alone, CTRL.soft_reset aborts an open scan.
+// ---------------------------------------------------------------------------------------------
+TEST(Top, ScanOpenKeepsIdleLowAndSoftResetAbortsIt) {
+  namespace r = omu::regs;
+  TopHarness h(kRows);
+  auto status = [&] { return h.bus().read32(r::kStatus); };
+  auto bits = [&](uint32_t s) {
+    return std::string("busy ") + std::to_string(bool(s & r::kStatusBusyMask)) + " idle " +
+           std::to_string(bool(s & r::kStatusIdleMask)) + " scan_open " + std::to_string(bool(s & r::kStatusScanOpenMask));
+  };
+  auto expect_status = [&](bool busy, bool idle, bool open, const char* when) {
+    const uint32_t s = status();
+    EXPECT_EQ(bool(s & r::kStatusBusyMask), busy) << when << ": " << bits(s);
+    EXPECT_EQ(bool(s & r::kStatusIdleMask), idle) << when << ": " << bits(s);
+    EXPECT_EQ(bool(s & r::kStatusScanOpenMask), open) << when << ": " << bits(s);
+  };
+  expect_status(false, true, false, "after reset");
+  h.set_origin(0.5f, 0.5f, 0.5f);
+  h.begin_scan();
+  expect_status(false, false, true, "scan open, nothing pushed");
+  h.point(3.0f, 1.0f, 0.5f);
+  h.point(-2.0f, 0.7f, 0.5f);
+  uint64_t polls = 0;
+  while (status() & r::kStatusBusyMask) ASSERT_LT(++polls, 100000u) << "the two rays never finished";
+  expect_status(false, false, true, "scan open, its points done");
+  h.end_scan();
+  expect_status(false, true, false, "after CTRL.end_scan");
+  h.expect_counters_equal();
+  h.expect_octomap_equal();
+
+  // Soft reset aborts the scan; in the same write as begin_scan the new scan opens after it.
+  h.begin_scan();
+  expect_status(false, false, true, "second scan open");
+  h.drv().soft_reset();
+  expect_status(false, true, false, "after CTRL.soft_reset");
+  h.bus().write32(r::kCtrl, r::kCtrlSoftResetMask | r::kCtrlBeginScanMask);
+  expect_status(false, false, true, "after CTRL.soft_reset | CTRL.begin_scan");
+  h.bus().write32(r::kCtrl, r::kCtrlBeginScanMask | r::kCtrlEndScanMask);
+  expect_status(false, true, false, "after CTRL.begin_scan | CTRL.end_scan (end wins)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// The harness itself: an RTL assertion or an AXI4-Lite protocol error fails the test that owns
+// the TopHarness. Each case builds and destroys a harness inside EXPECT_NONFATAL_FAILURE, which
+// passes only if exactly one non-fatal failure containing the text was reported: the one of
+// TopHarness's destructor.
+// ---------------------------------------------------------------------------------------------
+TEST(TopHarnessChecks, WithdrawnAwvalidFailsTheTest) {
+  bool violated = false;
+  ::testing::internal::CaptureStdout();  // Verilator prints the failing assertion here
+  EXPECT_NONFATAL_FAILURE(
+      {
+        TopHarness h(kRows);
+        auto& m = h.dut().model();
+        // AWVALID with its address but no WVALID: the slave waits for W (awready stays low) ...
+        m.s_axil_awaddr = omu::regs::kHit;
+        m.s_axil_awvalid = 1;
+        m.s_axil_wvalid = 0;
+        h.dut().eval();
+        violated = !m.s_axil_awready;
+        h.dut().tick();
+        // ... and the master withdraws AWVALID before the handshake: AXI forbids it.
+        m.s_axil_awvalid = 0;
+        h.dut().ticks(4);
+      },
+      "RTL assertion failure");
+  std::fflush(stdout);
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  EXPECT_TRUE(violated) << "awready was high: the test did not withdraw AWVALID in the middle of a handshake";
+  EXPECT_NE(out.find("AwHold_M_A"), std::string::npos) << "the slave's AwHold_M_A did not fire; output:\n" << out;
+}
+
+TEST(TopHarnessChecks, BusProtocolErrorFailsTheTest) {
+  uint64_t seen = 0;
+  EXPECT_NONFATAL_FAILURE(
+      {
+        TopHarness h(kRows);
+        auto& m = h.dut().model();
+        // A write the bus model did not issue, driven on the ports directly with BREADY low:
+        // the slave's B response is then pending when the bus model runs its next read, and
+        // to the bus model that is a BVALID without a write.
+        m.s_axil_awaddr = omu::regs::kHit;
+        m.s_axil_wdata = 0x0d8f;
+        m.s_axil_wstrb = 0xf;
+        m.s_axil_awvalid = 1;
+        m.s_axil_wvalid = 1;
+        m.s_axil_bready = 0;
+        for (int i = 0; i < 20; ++i) {
+          h.dut().eval();
+          const bool done = m.s_axil_awready && m.s_axil_wready;
+          h.dut().tick();
+          if (done) break;
+        }
+        m.s_axil_awvalid = 0;
+        m.s_axil_wvalid = 0;
+        h.dut().ticks(2);
+        h.bus().read32(omu::regs::kHit);
+        seen = h.bus().protocol_errors();
+      },
+      "AXI4-Lite protocol error");
+  EXPECT_GT(seen, 0u) << "the bus model saw no protocol error";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Exact replay: a randomized run folded into one fingerprint. The stimulus (AXI timing and
+// stalls, the junk on idle inputs, the voxel updates) follows the test seed; the contents of a
+// row nothing wrote follow Verilator's random initial state, whose seed the test seed gives.
+// ReplayTest.* (verif/host/test_replay.cpp) runs this test with its printed replay line and
+// compares the fingerprints.
+// ---------------------------------------------------------------------------------------------
+TEST(TopReplay, Fingerprint) {
+  const uint64_t seed = omu::tb::seed();
+  omu::AxiLiteTiming t;
+  t.order = omu::AxiLiteTiming::Order::kRandom;
+  t.max_valid_delay = 3;
+  t.b_stall = omu::Gate::percent(30);
+  t.r_stall = omu::Gate::percent(30);
+  TopHarness h(kRows, t, seed);
+  std::mt19937_64 rng(seed);
+  uint64_t fp = 0xcbf29ce484222325ull;  // FNV-1a over every value read back
+  auto fold = [&](uint64_t v) {
+    for (int i = 0; i < 8; ++i) fp = (fp ^ ((v >> (8 * i)) & 0xff)) * 0x100000001b3ull;
+  };
+  for (int i = 0; i < 300; ++i) {
+    const Key k{uint16_t(32760 + rng() % 16), uint16_t(32760 + rng() % 16), uint16_t(32766 + rng() % 4)};
+    h.voxel(k, rng() % 3 != 0);
+    if (i % 30 == 29) {
+      const omu::QueryResult q = h.drv().query(k);
+      fold(uint64_t(q.status) << 32 | uint64_t(q.depth) << 16 | uint16_t(q.lo));
+      fold(h.dut().cycle());
+    }
+  }
+  h.expect_counters_equal();
+  h.expect_memory_equal();
+  const uint64_t stimulus = fp;
+  // PE 0's last row: no update reached it, so it holds the random initial state.
+  const uint64_t init = h.drv().read_word(0, kRows - 1, 0);
+  std::printf("[fingerprint] stimulus %016llx init %016llx cycles %llu\n", (unsigned long long)stimulus,
+              (unsigned long long)init, (unsigned long long)h.dut().cycle());
 }
 
 }  // namespace

@@ -4,7 +4,10 @@
 // TopHarness: the verilated omu_top driven only through omu::Driver over AXI4-Lite, with the
 // bit-exact AccelModel and OctoMap (quantised parameters, fed the keys the accelerator
 // produced) mirroring every command. The session and the checks live in the harness library
-// (omu/sim/sim_session.h, omu/check/sim_check.h, shared with omu-sim); this adds GoogleTest expectations.
+// (omu/sim/sim_session.h, omu/check/sim_check.h, shared with omu-sim); this adds GoogleTest
+// expectations. Every test that builds a TopHarness fails when an RTL assertion fired or the
+// bus model saw an AXI4-Lite protocol error during its lifetime (the destructor checks
+// harness_errors()), whatever the test itself checks.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -15,6 +18,7 @@
 #include "Vomu_top.h"
 #include "omu/ref/octomap_ref.h"
 #include "omu/sim/sim_session.h"
+#include "tb.h"
 
 namespace omu::tb {
 
@@ -29,8 +33,18 @@ inline std::string join_notes(const std::vector<std::string>& notes) {
 
 class TopHarness : public SimSession<Vomu_top> {
  public:
-  explicit TopHarness(unsigned rows, AxiLiteTiming timing = {}, uint64_t seed = 1, double res = 0.2)
+  // seed: the bus model's stimulus (its stalls and the junk it drives on idle inputs); by
+  // default the test seed (omu_tb), which also seeds the Dut's random initial state.
+  explicit TopHarness(unsigned rows, AxiLiteTiming timing = {}, uint64_t seed = omu::tb::seed(), double res = 0.2)
       : SimSession<Vomu_top>(rows, config_for(res), timing, seed) {}
+
+  ~TopHarness() {
+    const HarnessErrors e = harness_errors();
+    EXPECT_TRUE(e.ok()) << "the simulation failed: " << e.summary() << "\n  replay: " << omu::tb::replay();
+  }
+
+  TopHarness(const TopHarness&) = delete;
+  TopHarness& operator=(const TopHarness&) = delete;
 
   // A scan in the reference loaders' form (world frame), without CTRL.begin/end_scan.
   void scan(const ref::Scan& s) {
