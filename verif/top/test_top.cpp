@@ -290,8 +290,10 @@ TEST(Top, ScanOpenKeepsIdleLowAndSoftResetAbortsIt) {
   expect_status(false, false, true, "scan open, nothing pushed");
   h.point(3.0f, 1.0f, 0.5f);
   h.point(-2.0f, 0.7f, 0.5f);
+  h.set_origin(0.4f, 0.5f, 0.5f);  // waits for STATUS.busy, so it returns inside the open scan
+  h.point(0.4f, 3.0f, 0.5f);
   uint64_t polls = 0;
-  while (status() & r::kStatusBusyMask) ASSERT_LT(++polls, 100000u) << "the two rays never finished";
+  while (status() & r::kStatusBusyMask) ASSERT_LT(++polls, 100000u) << "the rays never finished";
   expect_status(false, false, true, "scan open, its points done");
   h.end_scan();
   expect_status(false, true, false, "after CTRL.end_scan");
