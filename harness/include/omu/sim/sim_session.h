@@ -9,9 +9,16 @@
 // Include after the verilated model's header (e.g. "Vomu_top.h"); link omu_vsim, omu_check
 // and omu_driver. dut() gives the simulation itself (traces, per-cycle work via
 // bus().set_tick_hook()).
+//
+// Besides the checks, the session watches the simulation itself: RTL assertion failures
+// (Verilator's $error count; the Dut keeps simulating) and the AXI4-Lite protocol errors the
+// bus model saw on the slave's responses. harness_errors() reports both; every user fails its
+// run when they are not zero (the system tests' TopHarness in its destructor, omu-sim with
+// exit status 1).
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +31,27 @@
 #include "omu/check/sim_check.h"
 
 namespace omu {
+
+// What went wrong in the simulation apart from the checks' verdicts.
+struct HarnessErrors {
+  uint64_t assertions = 0;          // RTL assertion failures ($error calls)
+  uint64_t protocol = 0;            // AXI4-Lite protocol errors seen by the bus model
+  std::string first_protocol;       // the first of those, with its cycle
+
+  bool ok() const { return assertions == 0 && protocol == 0; }
+  // "" when ok(), else one line naming both counts.
+  std::string summary() const {
+    if (ok()) return "";
+    std::string s;
+    if (assertions)
+      s += std::to_string(assertions) + " RTL assertion failure(s) (the simulator printed which above)";
+    if (protocol) {
+      if (!s.empty()) s += "; ";
+      s += std::to_string(protocol) + " AXI4-Lite protocol error(s) seen by the bus model (first: " + first_protocol + ")";
+    }
+    return s;
+  }
+};
 
 template <class Model>
 class SimSession {
@@ -43,9 +71,11 @@ class SimSession {
     mirror_.configure(cfg);
   }
 
-  // Moves the sensor origin once the previous points are done (the ray caster samples it).
+  // Moves the sensor origin once the previous points are done (the ray caster samples it):
+  // waits for STATUS.busy to fall, so it works inside an open scan too (STATUS.idle stays 0
+  // until CTRL.end_scan).
   void set_origin(float x, float y, float z) {
-    drv_->wait_idle();
+    wait_not_busy();
     drv_->set_origin(x, y, z);
     mirror_.set_origin(x, y, z);
   }
@@ -93,6 +123,16 @@ class SimSession {
   MemoryCheck check_memory() { return omu::check_memory(*drv_, mirror_.model()); }
   MapCheck check_map(const MapCheckOptions& opt = {}) { return omu::check_map(*drv_, mirror_, opt); }
 
+  // The simulation's own failures so far (see the top of this file).
+  HarnessErrors harness_errors() const {
+    HarnessErrors e;
+    e.assertions = dut_.error_count();
+    if (e.assertions == 0 && dut_.error()) e.assertions = 1;  // an error that was not counted ($stop)
+    e.protocol = bus_.protocol_errors();
+    e.first_protocol = bus_.first_protocol_error();
+    return e;
+  }
+
   Dut<Model>& dut() { return dut_; }
   VerilatedAxiLite<Model>& bus() { return bus_; }
   Driver& drv() { return *drv_; }
@@ -102,6 +142,16 @@ class SimSession {
   static constexpr unsigned kAddrBits = 12;  // omu_top's s_axil_*addr width (4 KiB)
 
  private:
+  void wait_not_busy(uint64_t max_polls = 100000000) {
+    for (uint64_t i = 0; i < max_polls; ++i) {
+      const uint32_t s = bus_.read32(regs::kStatus);
+      if (bus_.last_resp() != AxiResp::kOkay)
+        throw DriverError(std::string("read of STATUS answered ") + omu::to_string(bus_.last_resp()));
+      if (!(s & regs::kStatusBusyMask)) return;
+    }
+    throw DriverError("accelerator stayed busy (STATUS.busy)");
+  }
+
   void ctrl(uint32_t mask, const char* what) {
     bus_.write32(regs::kCtrl, mask);
     if (bus_.last_resp() != AxiResp::kOkay)
