@@ -176,11 +176,12 @@ std::array<bool, kNumPes> Driver::pe_root_valid() {
 }
 
 bool Driver::idle() { return rd(r::kStatus, "STATUS") & r::kStatusIdleMask; }
+bool Driver::busy() { return rd(r::kStatus, "STATUS") & r::kStatusBusyMask; }
 
 void Driver::wait_idle(uint64_t max_polls) {
   for (uint64_t i = 0; i < max_polls; ++i)
-    if (idle()) return;
-  throw DriverError("accelerator did not become idle");
+    if (!busy()) return;
+  throw DriverError("accelerator still busy after " + std::to_string(max_polls) + " STATUS reads");
 }
 
 HwCounters Driver::counters() {

@@ -97,9 +97,12 @@ class Driver {
   uint64_t read_word(unsigned pe, uint32_t row, unsigned bank);
   std::array<bool, kNumPes> pe_root_valid();
 
-  // Waits until STATUS.idle (all commands done).
+  // Waits until the datapath has drained (STATUS.busy clear: every command written so far is
+  // done and its updates are in the map), also inside an open scan; throws DriverError after
+  // max_polls STATUS reads.
   void wait_idle(uint64_t max_polls = 100000000);
-  bool idle();
+  bool idle();  // STATUS.idle: not busy and no scan open
+  bool busy();  // STATUS.busy
 
   HwCounters counters();
   HwErrors errors();
