@@ -154,6 +154,13 @@ TEST(PeMemFull, StackReuseKeepsRowsBoundedUnderChurn) {
       const Key k{uint16_t(b.x + rng() % 4), uint16_t(b.y + rng() % 4), uint16_t(b.z + rng() % 4)};
       pe.update(k, int(rng() % 100) < hit_pct);
     }
+    // End the phase with all 64 voxels at the clamp of its direction (16 sweeps reach either
+    // clamp from the other): the box prunes to one depth-14 leaf, and the next phase's first
+    // update expands it again, whatever the seed.
+    for (int sweep = 0; sweep < 16; ++sweep)
+      for (unsigned v = 0; v < 64; ++v)
+        pe.update(Key{uint16_t(b.x + (v & 3)), uint16_t(b.y + ((v >> 2) & 3)), uint16_t(b.z + (v >> 4))},
+                  phase % 2 == 1);
     pe.drain();
     max_used = std::max<unsigned>(max_used, dut->rows_used_o);
   }
