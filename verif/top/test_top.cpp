@@ -243,6 +243,77 @@ TEST(Top, MemoryFullRefusesAndFlags) {
   h.expect_counters_equal();
 }
 
+// Keys at the ends of the key range and at the octant borders (0, 1, 0x7ffe, 0x7fff, 0x8000,
+// 0x8001, 0xfffe, 0xffff per axis: 512 voxels in all 8 PEs), as direct voxel updates: hits
+// until the 2x2x2 corner blocks prune, then misses on a few. Map, counters and every node word
+// against the model and OctoMap; every one of the keys queried through QUERY_* against the
+// model's answer.
+TEST(Top, ExtremeAndOctantBorderKeys) {
+  TopHarness h(kRows);
+  const uint16_t v[] = {0, 1, 0x7ffe, 0x7fff, 0x8000, 0x8001, 0xfffe, 0xffff};
+  std::vector<Key> keys;
+  for (uint16_t x : v)
+    for (uint16_t y : v)
+      for (uint16_t z : v) keys.push_back(Key{x, y, z});
+  for (int round = 0; round < 6; ++round)
+    for (const Key& k : keys) h.voxel(k, true);
+  for (size_t i = 0; i < keys.size(); i += 7) h.voxel(keys[i], false);
+  h.drv().wait_idle();
+  const auto c = h.drv().counters();
+  for (unsigned p = 0; p < 8; ++p) EXPECT_GT(c.pe[p].updates, 0u) << "PE " << p;
+  uint64_t prunes = 0;
+  for (unsigned p = 0; p < 8; ++p) prunes += c.pe[p].prunes;
+  EXPECT_GE(prunes, 8u);  // each PE's 2x2x2 corner block of hits prunes at least once
+  for (const Key& k : keys) {
+    const omu::QueryResult q = h.drv().query(k), m = h.model().query(k, h.cfg().params);
+    EXPECT_TRUE(q == m) << "key (" << k.x << "," << k.y << "," << k.z << "): rtl status " << int(q.status)
+                        << " depth " << int(q.depth) << " lo " << q.lo << ", model status " << int(m.status)
+                        << " depth " << int(m.depth) << " lo " << m.lo << "  replay: " << omu::tb::replay();
+  }
+  h.expect_counters_equal();
+  h.expect_memory_equal();
+  h.expect_octomap_equal();
+}
+
+// A query and a readback written while points are still queued answer after those points
+// (the dispatcher holds them until the ray caster has finished every earlier point), not
+// when the bus write happens: the end voxel of the last point is unknown before it and known
+// after it. Between them, an empty scan (begin_scan, end_scan, no point) changes nothing.
+TEST(Top, QueryAndReadbackAnswerAfterQueuedPointsEmptyScanChangesNothing) {
+  OMU_REQUIRE_DATA(dat, DataSet::kRepo, "scan.dat.bz2");
+  TopHarness h(kRows);
+  const auto s = load_first_scan(dat, 300);
+  h.set_origin(0, 0, 0);
+  for (const auto& p : s.points) h.point(p.x(), p.y(), p.z());
+  const auto last = s.points[s.points.size() - 1];
+  const Key end = h.drv().point_key(last.x(), last.y(), last.z());
+  const omu::QueryResult want = h.model().query(end, h.cfg().params);
+  ASSERT_NE(want.status, omu::kTagUnknown) << "the last point's end voxel must be in the model's map";
+  ASSERT_TRUE(h.drv().busy()) << "the points must still be in flight for this test to mean anything";
+  const omu::QueryResult got = h.drv().query(end);  // no wait_idle before it
+  EXPECT_TRUE(got == want) << "query answered before the queued points: status " << int(got.status) << " depth "
+                           << int(got.depth) << " lo " << got.lo << ", expected status " << int(want.status)
+                           << " depth " << int(want.depth) << " lo " << want.lo;
+  // A readback of the PE root of the end voxel's PE, behind more queued points.
+  for (const auto& p : s.points) h.point(p.x(), p.y(), p.z());
+  const unsigned pe = omu::pe_of(end);
+  ASSERT_TRUE(h.drv().busy());
+  EXPECT_EQ(h.drv().read_word(pe, 0, 0), h.model().read(pe, 0, 0));
+  // An empty scan: no ray, no update, the map and the counters as they were.
+  h.drv().wait_idle();
+  const auto before = h.drv().counters();
+  h.begin_scan();
+  h.end_scan();
+  h.drv().wait_idle();
+  EXPECT_TRUE(h.drv().idle());
+  const auto after = h.drv().counters();
+  EXPECT_EQ(after.rays, before.rays);
+  EXPECT_EQ(after.voxel_updates, before.voxel_updates);
+  EXPECT_EQ(after.points_accepted, before.points_accepted);
+  h.expect_counters_equal();
+  h.expect_octomap_equal(2000);
+}
+
 TEST(Top, ClearMapIsOrderedWithTheStream) {
   OMU_REQUIRE_DATA(dat, DataSet::kRepo, "scan.dat.bz2");
   TopHarness h(kRows);
