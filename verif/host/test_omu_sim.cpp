@@ -347,6 +347,27 @@ TEST(OmuSim, PointCloudWithNanPoints) {
   EXPECT_NE(r.err.find("omu-sim: scan 1/1: 240 points"), std::string::npos) << r.err;
 }
 
+// A negative or zero --max-range means no limit (MAX_RANGE <= 0, docs/registers.md): the same
+// run as without the flag, the JSON says max_range null. (OctoMap's insertPointCloud would
+// truncate every ray to length 0 for a max range of exactly 0; OMU reads 0 as no limit.)
+TEST(OmuSim, NegativeOrZeroMaxRangeMeansNoLimit) {
+  TempDir dir;
+  omu::write_pcd(dir.path("s.pcd"), small_scan(120, {0.1f, 0.2f, 0.3f}, 3), false);
+  std::vector<nlohmann::json> runs;
+  for (const char* mr : {"", " --max-range -3", " --max-range 0", " --max-range=-0.5"}) {
+    const std::string js = dir.path("r" + std::to_string(runs.size()) + ".json");
+    const auto r = sim(dir, q(dir.path("s.pcd")) + " --json " + q(js) + mr);
+    ASSERT_EQ(r.status, 0) << mr << "\n" << r.out << r.err;
+    runs.push_back(read_json(js));
+  }
+  for (const auto& j : runs) {
+    EXPECT_TRUE(j.value("max_range", nlohmann::json(1)).is_null()) << j.dump(2);
+    EXPECT_EQ(j.value("mismatches", -1), 0);
+    for (const char* k : {"rays", "voxel_updates", "cycles", "nodes", "leaves"})
+      EXPECT_EQ(j.value(k, -1), runs[0].value(k, -2)) << k;
+  }
+}
+
 TEST(OmuSim, ListOfPlyScansCheckedAfterEachScan) {
   TempDir dir;
   omu::write_ply(dir.path("a.ply"), small_scan(120, {0, 0, 0}, 5), true);
