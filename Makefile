@@ -17,10 +17,12 @@ BUILD   ?= build
 JOBS    ?= $(shell nproc)
 CTEST_ARGS ?=
 
-# Debian 12 packages. Keep in sync with docs/ (README "Set up").
+# Debian 12 packages. Keep in sync with docs/ (README "Set up"). z3: make formal; opensta: the
+# SDC check (ctest checks.sta_asic_sdc); nlohmann-json3-dev, libcli11-dev: omu-sim's JSON and flags.
 DEB_PKGS := build-essential cmake ccache python3 bzip2 \
-            verilator yosys z3 gtkwave \
-            liboctomap-dev octomap-tools libpcl-dev libfmt-dev libgtest-dev
+            verilator yosys z3 opensta gtkwave \
+            liboctomap-dev octomap-tools libpcl-dev libfmt-dev libgtest-dev \
+            nlohmann-json3-dev libcli11-dev
 
 # Top modules linted on their own, in file-list order.
 TOPS := omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu_core omu_top
@@ -30,8 +32,8 @@ TOPS := omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu
 # runs would only repeat it. xilinx: omu_top with SYNTH_XILINX_PARAMS, checked against
 # SYNTH_XILINX_PART. depth: logic-depth estimate of the PE, the DDA step, the float units of
 # the ray caster front end and the AXI decode.
-SYNTH_TOPS ?= omu_sram_1rw:mem,generic omu_fifo:mem,generic omu_ray_fadd:depth \
-              omu_ray_fmul:depth omu_ray_f2fix:depth omu_ray_dda:depth \
+SYNTH_TOPS ?= omu_sram_1rw:mem,generic omu_fifo:mem,generic omu_fp_add:depth \
+              omu_fp_mul:depth omu_ray_f2fix:depth omu_ray_dda:depth \
               omu_ray_caster:mem omu_regs:mem,depth omu_prune_stack:mem,generic \
               omu_pe:mem,depth omu_top:mem,generic,xilinx
 # Reduced-memory FPGA configuration: 8 PEs x (8 banks 2048x64 + stack 2048x11) = 264 BRAM36.
@@ -50,9 +52,6 @@ LINT_FLAGS := --lint-only -Wall --assert lint/omu.vlt -f rtl/omu.f
 .PHONY: all build deps test lint synth formal export-filelist bench clean
 
 all: build
-
-# OpenSTA, for the SDC check (constraints/check/run_sta.sh, ctest checks.sta_asic_sdc).
-DEB_PKGS += opensta
 
 deps:
 	@if [ "$$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi; \

@@ -4,6 +4,7 @@
 // omu-sim: streams point clouds (or direct voxel updates) through the verilated OMU (omu_top,
 // driven only through omu::Driver over AXI4-Lite), checks the map against OctoMap, exports it
 // and reports cycles. Usage: omu-sim --help; docs/user-guide.md.
+#include <CLI/CLI.hpp>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -29,8 +30,8 @@
 #include "omu/check/sim_report.h"
 #include "omu/sim/sim_session.h"
 
-#ifndef OMU_SIM_ROWS
-#error "OMU_SIM_ROWS (the -GRows value omu_top was verilated with) must be defined"
+#ifndef OMU_PARAM_ROWS
+#error "OMU_PARAM_ROWS (the Rows omu_top was verilated with, omu_verilate PARAMS) must be defined"
 #endif
 #ifndef OMU_SIM_DEFAULT_INPUT
 #error "OMU_SIM_DEFAULT_INPUT (path of the embedded data/scan.dat.bz2) must be defined"
@@ -38,44 +39,15 @@
 
 namespace {
 
-constexpr unsigned kBuiltRows = OMU_SIM_ROWS;
+constexpr unsigned kBuiltRows = OMU_PARAM_ROWS;
 constexpr int kExitOk = 0, kExitMismatch = 1, kExitUsage = 2;
 
+// The synopsis printed with a usage error (--help is generated from the flags, add_flags()).
 const char* kUsage =
     "usage: omu-sim [INPUT] [--res 0.2] [--max-range M] [--mode ray] [--pes 8] [--rows N]\n"
     "               [--check none|final|scan] [--bt OUT.bt] [--ot OUT.ot] [--json REPORT.json]\n"
     "               [--updates FILE] [--trace OUT.fst [--trace-cycles A:B | --trace-at EVENT[@PE]]\n"
     "               [--trace-span N]] [--clock-ghz 1.0] [--scans A:B] [-q]\n";
-
-const char* kHelp =
-    "\n"
-    "Streams a point cloud through the verilated OMU accelerator (omu_top, driven through the host\n"
-    "driver over AXI4-Lite), checks the map against OctoMap and reports simulated cycles.\n"
-    "\n"
-    "INPUT            .graph (OctoMap ScanGraph), .pcd, .ply (one scan), .txt/.list (lines\n"
-    "                 'path x y z qw qx qy qz'), .dat/.dat.bz2 (OctoMap scan.dat text).\n"
-    "                 Default: the embedded OctoMap scan.dat (" OMU_SIM_DEFAULT_INPUT ").\n"
-    "--res R          voxel size in m (1/R must be exact in float32: 0.2, 0.1, 0.05 ...). Default 0.2.\n"
-    "--max-range M    sensor range in m: longer rays are truncated and mark no hit. Default: none.\n"
-    "--mode ray       update semantics: ray (OctoMap insertRay per point). Only ray is implemented.\n"
-    "--pes 8          processing elements; the RTL has 8.\n"
-    "--rows N         rows per bank; must equal the built value (rebuild: cmake -DOMU_SIM_ROWS=N).\n"
-    "--check C        none | final (default: compare with OctoMap at the end) | scan (after each scan).\n"
-    "--bt OUT.bt      write the accelerator's map as OctoMap .bt (max-likelihood).\n"
-    "--ot OUT.ot      write the accelerator's map as OctoMap .ot (exact log-odds).\n"
-    "--json FILE      write the report as JSON.\n"
-    "--updates FILE   direct voxel updates, one 'kx ky kz hit|miss' per line, instead of INPUT.\n"
-    "--trace OUT.fst  write an FST waveform of a window of cycles (GTKWave: verif/waves/*.gtkw).\n"
-    "--trace-cycles A:B  the window: cycles A..B-1 (rising edges since reset). Default 0:20000.\n"
-    "--trace-at EVENT[@PE]  the window around the first prune, expand, create or refuse (of PE 0-7 if\n"
-    "                 given): a first pass finds its cycle, the run itself traces it.\n"
-    "--trace-span N   cycles before and after the --trace-at event. Default 200.\n"
-    "--clock-ghz F    clock for the time and frame-rate figures. Default 1.0.\n"
-    "--scans A:B      only scans A..B-1 (0-based; 'A:', ':B' and 'A' work too).\n"
-    "-q               no progress display.\n"
-    "\n"
-    "Exit status: 0 success, 1 mismatch against OctoMap / refused updates / hardware error,\n"
-    "2 bad usage or bad input.\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -107,109 +79,129 @@ struct Options {
   uint64_t trace_span = 200;
 };
 
+// The flags as given, before check_values() turns them into Options.
+struct Flags {
+  CLI::Option* input_opt = nullptr;
+  unsigned long rows = 0;
+  std::string trace_cycles;
+  CLI::Option* rows_opt = nullptr;
+  CLI::Option* trace_cycles_opt = nullptr;
+};
+
+// Numbers must be finite (CLI11 reads "inf" and "nan" as doubles).
+const CLI::Validator kFinite(
+    [](std::string& v) {
+      double d = 0;
+      return CLI::detail::lexical_cast(v, d) && std::isfinite(d) ? std::string() : "expects a finite number, got \"" + v + "\"";
+    },
+    "", "FINITE");
+
+// Counts are decimal digits (CLI11 would wrap "-5" into an unsigned 64-bit value).
+const CLI::Validator kCount(
+    [](std::string& v) {
+      return !v.empty() && v.size() <= 18 && v.find_first_not_of("0123456789") == std::string::npos
+                 ? std::string()
+                 : "expects a non-negative integer, got \"" + v + "\"";
+    },
+    "", "COUNT");
+
+// The flags; CLI11 generates --help from them, reads --flag value and --flag=value, and names
+// the flag in its errors.
+void add_flags(CLI::App& app, Options& o, Flags& f) {
+  app.description(
+      "Streams a point cloud through the verilated OMU accelerator (omu_top, driven through the host\n"
+      "driver over AXI4-Lite), checks the map against OctoMap and reports simulated cycles.");
+  app.footer("Exit status: 0 success, 1 mismatch against OctoMap / refused updates / hardware error /\n"
+             "RTL assertion failure / AXI4-Lite protocol error, 2 bad usage or bad input.");
+  app.get_formatter()->column_width(24);
+  f.input_opt = app.add_option("INPUT", o.input,
+                               ".graph (OctoMap ScanGraph), .pcd, .ply (one scan), .txt/.list\n"
+                               "(lines 'path x y z qw qx qy qz'), .dat/.dat.bz2 (OctoMap scan.dat\n"
+                               "text). Default: the embedded OctoMap scan.dat\n"
+                               "(" OMU_SIM_DEFAULT_INPUT ").")
+                    ->type_name("FILE");
+  app.add_option("--res", o.res, "voxel size in m (1/R must be exact in float32: 0.2, 0.1,\n0.05 ...).")
+      ->type_name("R")->check(kFinite)->capture_default_str();
+  app.add_option("--max-range", o.max_range,
+                 "sensor range in m: longer rays are truncated and mark no hit.\nDefault: none.")
+      ->type_name("M")->check(kFinite);
+  app.add_option("--mode", o.mode, "update semantics: ray (OctoMap insertRay per point). Only ray\nis implemented.")
+      ->type_name("MODE")->capture_default_str();
+  app.add_option("--pes", o.pes, "processing elements; the RTL has 8.")
+      ->type_name("N")->check(kCount)->capture_default_str();
+  f.rows_opt = app.add_option("--rows", f.rows,
+                              "rows per bank; must equal the built value (rebuild:\ncmake -DOMU_SIM_ROWS=N).")
+                   ->type_name("N")->check(kCount);
+  app.add_option("--check", o.check,
+                 "none | final (compare with OctoMap at the end) | scan (after\neach scan).")
+      ->type_name("C")->capture_default_str();
+  app.add_option("--bt", o.bt, "write the accelerator's map as OctoMap .bt (max-likelihood).")->type_name("OUT.bt");
+  app.add_option("--ot", o.ot, "write the accelerator's map as OctoMap .ot (exact log-odds).")->type_name("OUT.ot");
+  app.add_option("--json", o.json, "write the report as JSON.")->type_name("FILE");
+  app.add_option("--updates", o.updates, "direct voxel updates, one 'kx ky kz hit|miss' per line,\ninstead of INPUT.")
+      ->type_name("FILE");
+  app.add_option("--trace", o.trace, "write an FST waveform of a window of cycles (GTKWave:\nverif/waves/*.gtkw).")
+      ->type_name("OUT.fst");
+  f.trace_cycles_opt = app.add_option("--trace-cycles", f.trace_cycles,
+                                      "the window: cycles A..B-1 (rising edges since reset).\nDefault 0:20000.")
+                           ->type_name("A:B");
+  app.add_option("--trace-at", o.trace_at,
+                 "the window around the first prune, expand, create or refuse (of\n"
+                 "PE 0-7 if given): a first pass finds its cycle, the run itself\ntraces it.")
+      ->type_name("EVENT[@PE]");
+  app.add_option("--trace-span", o.trace_span, "cycles before and after the --trace-at event.")
+      ->type_name("N")->check(kCount)->capture_default_str();
+  app.add_option("--clock-ghz", o.clock_ghz, "clock for the time and frame-rate figures.")
+      ->type_name("F")->check(kFinite)->capture_default_str();
+  app.add_option("--scans", o.scans_text, "only scans A..B-1 (0-based; 'A:', ':B' and 'A' work too).")
+      ->type_name("A:B");
+  app.add_flag("-q,--quiet", o.quiet, "no progress display.");
+}
+
 // "A:B" -> [A, B), both required, A < B.
-void parse_cycle_window(const std::string& v, uint64_t* a, uint64_t* b);
-
-double parse_number(const std::string& flag, const std::string& v) {
-  char* end = nullptr;
-  errno = 0;
-  const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || !end || *end != '\0' || errno == ERANGE || !std::isfinite(d))
-    throw UsageError(fmt::format("{} expects a number, got \"{}\"", flag, v));
-  return d;
+void parse_cycle_window(const std::string& v, uint64_t* a, uint64_t* b) {
+  const size_t c = v.find(':');
+  auto num = [&](const std::string& t) {
+    if (t.empty() || t.size() > 15 || t.find_first_not_of("0123456789") != std::string::npos)
+      throw UsageError(fmt::format("--trace-cycles \"{}\": expected A:B (cycle numbers)", v));
+    return std::stoull(t);
+  };
+  if (c == std::string::npos) throw UsageError(fmt::format("--trace-cycles \"{}\": expected A:B (cycle numbers)", v));
+  *a = num(v.substr(0, c));
+  *b = num(v.substr(c + 1));
+  if (*a >= *b) throw UsageError(fmt::format("--trace-cycles \"{}\": the window A:B needs A < B", v));
 }
 
-unsigned long parse_count(const std::string& flag, const std::string& v) {
-  if (v.empty() || v.size() > 9 || v.find_first_not_of("0123456789") != std::string::npos)
-    throw UsageError(fmt::format("{} expects a positive integer, got \"{}\"", flag, v));
-  return std::strtoul(v.c_str(), nullptr, 10);
-}
-
-Options parse_args(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    std::string val;
-    bool has_val = false;
-    if (a.rfind("--", 0) == 0) {
-      const size_t eq = a.find('=');
-      if (eq != std::string::npos) {
-        val = a.substr(eq + 1);
-        a = a.substr(0, eq);
-        has_val = true;
-      }
-    }
-    auto value = [&]() -> std::string {
-      if (has_val) return val;
-      if (i + 1 >= argc) throw UsageError(fmt::format("{} needs a value", a));
-      return argv[++i];
-    };
-    if (a == "-h" || a == "--help") {
-      std::fputs(kUsage, stdout);
-      std::fputs(kHelp, stdout);
-      std::exit(kExitOk);
-    } else if (a == "-q" || a == "--quiet") {
-      o.quiet = true;
-    } else if (a == "--res") {
-      o.res = parse_number(a, value());
-    } else if (a == "--max-range") {
-      o.max_range = parse_number(a, value());
-    } else if (a == "--mode") {
-      o.mode = value();
-    } else if (a == "--pes") {
-      o.pes = static_cast<unsigned>(parse_count(a, value()));
-    } else if (a == "--rows") {
-      o.rows = parse_count(a, value());
-    } else if (a == "--check") {
-      o.check = value();
-    } else if (a == "--bt") {
-      o.bt = value();
-    } else if (a == "--ot") {
-      o.ot = value();
-    } else if (a == "--json") {
-      o.json = value();
-    } else if (a == "--updates") {
-      o.updates = value();
-    } else if (a == "--trace") {
-      o.trace = value();
-    } else if (a == "--trace-cycles") {
-      parse_cycle_window(value(), &o.trace_first, &o.trace_last);
-      o.trace_cycles_given = true;
-    } else if (a == "--trace-at") {
-      o.trace_at = value();
-      const size_t at = o.trace_at.find('@');
-      const std::string ev = o.trace_at.substr(0, at);
-      const char* names[] = {"prune", "expand", "create", "refuse"};
-      for (int k = 0; k < 4; ++k)
-        if (ev == names[k]) o.trace_event = k;
-      if (o.trace_event < 0)
-        throw UsageError(fmt::format("--trace-at \"{}\": expected prune, expand, create or refuse, optionally @PE", o.trace_at));
-      if (at != std::string::npos) {
-        const std::string pe = o.trace_at.substr(at + 1);
-        if (pe.size() != 1 || pe[0] < '0' || pe[0] > '7')
-          throw UsageError(fmt::format("--trace-at \"{}\": the PE after @ must be 0-7", o.trace_at));
-        o.trace_pe = pe[0] - '0';
-      }
-    } else if (a == "--trace-span") {
-      o.trace_span = parse_count(a, value());
-    } else if (a == "--clock-ghz") {
-      o.clock_ghz = parse_number(a, value());
-    } else if (a == "--scans") {
-      o.scans_text = value();
-      try {
-        o.scans = omu::parse_scan_range(o.scans_text);
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--scans: ") + e.what());
-      }
-    } else if (!a.empty() && a[0] == '-' && a != "-") {
-      throw UsageError(fmt::format("unknown option \"{}\"", argv[i]));
-    } else {
-      if (o.input_given) throw UsageError(fmt::format("more than one INPUT (\"{}\" and \"{}\")", o.input, a));
-      o.input = a;
-      o.input_given = true;
+// The values and their combinations (throws UsageError naming the flag).
+void check_values(Options& o, const Flags& f) {
+  o.input_given = f.input_opt->count() > 0;
+  if (f.rows_opt->count()) o.rows = f.rows;
+  if (f.trace_cycles_opt->count()) {
+    parse_cycle_window(f.trace_cycles, &o.trace_first, &o.trace_last);
+    o.trace_cycles_given = true;
+  }
+  if (!o.trace_at.empty()) {
+    const size_t at = o.trace_at.find('@');
+    const std::string ev = o.trace_at.substr(0, at);
+    const char* names[] = {"prune", "expand", "create", "refuse"};
+    for (int k = 0; k < 4; ++k)
+      if (ev == names[k]) o.trace_event = k;
+    if (o.trace_event < 0)
+      throw UsageError(fmt::format("--trace-at \"{}\": expected prune, expand, create or refuse, optionally @PE", o.trace_at));
+    if (at != std::string::npos) {
+      const std::string pe = o.trace_at.substr(at + 1);
+      if (pe.size() != 1 || pe[0] < '0' || pe[0] > '7')
+        throw UsageError(fmt::format("--trace-at \"{}\": the PE after @ must be 0-7", o.trace_at));
+      o.trace_pe = pe[0] - '0';
     }
   }
-  // Semantics of the values.
+  if (!o.scans_text.empty()) {
+    try {
+      o.scans = omu::parse_scan_range(o.scans_text);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--scans: ") + e.what());
+    }
+  }
   if (o.mode == "scan")
     throw UsageError(
         "--mode scan: scan semantics (OctoMap insertPointCloud: per-scan dedup, occupied wins) is not implemented "
@@ -239,20 +231,6 @@ Options parse_args(int argc, char** argv) {
   if (o.trace.empty() && (o.trace_cycles_given || !o.trace_at.empty()))
     throw UsageError("--trace-cycles and --trace-at choose the window of --trace OUT.fst: give --trace too");
   if (o.trace_cycles_given && !o.trace_at.empty()) throw UsageError("give either --trace-cycles or --trace-at, not both");
-  return o;
-}
-
-void parse_cycle_window(const std::string& v, uint64_t* a, uint64_t* b) {
-  const size_t c = v.find(':');
-  auto num = [&](const std::string& t) {
-    if (t.empty() || t.size() > 15 || t.find_first_not_of("0123456789") != std::string::npos)
-      throw UsageError(fmt::format("--trace-cycles \"{}\": expected A:B (cycle numbers)", v));
-    return std::stoull(t);
-  };
-  if (c == std::string::npos) throw UsageError(fmt::format("--trace-cycles \"{}\": expected A:B (cycle numbers)", v));
-  *a = num(v.substr(0, c));
-  *b = num(v.substr(c + 1));
-  if (*a >= *b) throw UsageError(fmt::format("--trace-cycles \"{}\": the window A:B needs A < B", v));
 }
 
 // Opens each output once before the (long) run, so that a bad path fails at once.
@@ -524,25 +502,16 @@ std::optional<omu::events::Event> find_first_event(const Options& o, const omu::
   return hit;
 }
 
-int run(const Options& o) {
-  using Clock = std::chrono::steady_clock;
-  const auto t_start = Clock::now();
-  Progress progress(o.quiet);
-  omu::SimReport r;
-  r.input = o.updates.empty() ? o.input : o.updates;
-  r.resolution = o.res;
-  r.max_range = o.max_range;
-  r.mode = o.mode;
-  r.pes = o.pes;
-  r.check = o.check;
-  r.clock_ghz = o.clock_ghz;
-  r.ot_path = o.ot;
-  r.bt_path = o.bt;
-  r.json_path = o.json;
-
-  // ---- input -------------------------------------------------------------------------------
+// ---- input ---------------------------------------------------------------------------------
+// The scans or the voxel updates, with the outputs opened once first (a bad path fails before
+// the long run). False: the error is printed (exit status 2).
+struct Workload {
   std::vector<omu::PointScan> scans;
   std::vector<omu::KeyUpdate> updates;
+  size_t total_points = 0;
+};
+
+bool read_input(const Options& o, omu::SimReport& r, Workload& w, Progress& progress) {
   try {
     QuietStderr quiet(o.quiet);
     check_writable("--ot", o.ot);
@@ -550,13 +519,13 @@ int run(const Options& o) {
     check_writable("--json", o.json);
     check_writable("--trace", o.trace);
     if (!o.updates.empty()) {
-      updates = omu::read_voxel_updates(o.updates);
+      w.updates = omu::read_voxel_updates(o.updates);
       r.format = "updates";
       r.scan_range = "-";
       r.scans_in_file = 0;
     } else {
       size_t total = 0;
-      scans = omu::read_scans(o.input, o.scans, &total);
+      w.scans = omu::read_scans(o.input, o.scans, &total);
       r.format = omu::format_name(omu::input_format(o.input));
       r.scans_in_file = total;
       const size_t last = std::min(total, o.scans.last);
@@ -564,79 +533,70 @@ int run(const Options& o) {
     }
   } catch (const std::runtime_error& e) {  // InputError, reader errors
     std::fprintf(stderr, "omu-sim: error: %s\n", e.what());
-    return kExitUsage;
+    return false;
   }
-  size_t total_points = 0;
-  for (const auto& s : scans) total_points += s.points.size();
-  if (!updates.empty())
-    progress.message(fmt::format("{}: {} direct voxel updates", o.updates, updates.size()));
+  for (const auto& s : w.scans) w.total_points += s.points.size();
+  if (!w.updates.empty())
+    progress.message(fmt::format("{}: {} direct voxel updates", o.updates, w.updates.size()));
   else
-    progress.message(fmt::format("{} ({}): {} scan{} ({} in the file), {} points", o.input, r.format, scans.size(),
-                                 scans.size() == 1 ? "" : "s", r.scans_in_file, total_points));
+    progress.message(fmt::format("{} ({}): {} scan{} ({} in the file), {} points", o.input, r.format, w.scans.size(),
+                                 w.scans.size() == 1 ? "" : "s", r.scans_in_file, w.total_points));
+  return true;
+}
 
-  // ---- the accelerator -----------------------------------------------------------------------
-  omu::MapConfig cfg;
-  cfg.resolution = o.res;
-  cfg.max_range = o.max_range;
+// ---- the trace window ------------------------------------------------------------------------
+// --trace-cycles as given, or --trace-at's window around the event the first pass finds. False:
+// no such event (printed; exit status 2).
+bool choose_trace_window(const Options& o, const omu::MapConfig& cfg, const Workload& w, omu::SimReport& r,
+                         Progress& progress) {
   if (!o.trace.empty()) {
     r.trace_path = o.trace;
     r.trace_first = o.trace_first;
     r.trace_last = o.trace_last;
   }
-  if (o.trace_event >= 0) {
-    progress.message(fmt::format("--trace-at {}: first pass, looking for the event", o.trace_at));
-    const auto e = find_first_event(o, cfg, scans, updates);
-    if (!e) {
-      std::fprintf(stderr, "omu-sim: error: --trace-at %s: no such event in this input (%s)\n", o.trace_at.c_str(),
-                   r.input.c_str());
-      return kExitUsage;
-    }
-    r.trace_event = omu::events::to_string(*e);
-    r.trace_first = e->cycle > o.trace_span ? e->cycle - o.trace_span : 0;
-    r.trace_last = e->cycle + o.trace_span + 1;
-    progress.message(fmt::format("--trace-at {}: {}; tracing cycles {}..{}", o.trace_at, r.trace_event, r.trace_first,
-                                 r.trace_last - 1));
+  if (o.trace_event < 0) return true;
+  progress.message(fmt::format("--trace-at {}: first pass, looking for the event", o.trace_at));
+  const auto e = find_first_event(o, cfg, w.scans, w.updates);
+  if (!e) {
+    std::fprintf(stderr, "omu-sim: error: --trace-at %s: no such event in this input (%s)\n", o.trace_at.c_str(),
+                 r.input.c_str());
+    return false;
   }
-  omu::events::clear();
-  Session sess(kBuiltRows, cfg, {}, 1, "omu-sim");
-  omu::Driver& drv = sess.drv();
-  if (!o.trace.empty()) {
-    // The window: the hook runs once per cycle, before the rising edge of cycle dut().cycle().
-    auto& dut = sess.dut();
-    const uint64_t first = r.trace_first, last = r.trace_last;
-    const std::string path = o.trace;
-    sess.bus().set_tick_hook([&dut, first, last, path] {
-      const uint64_t c = dut.cycle();
-      if (c == first && !dut.tracing()) dut.start_trace(path);
-      if (c == last && dut.tracing()) dut.stop_trace();
-    });
-    if (first <= dut.cycle()) {  // the window starts during reset and set-up: trace from now
-      r.trace_first = dut.cycle();
-      dut.start_trace(path);
-    }
-  }
-  r.rows = drv.info().rows;
-  if (r.rows != kBuiltRows)
-    throw omu::DriverError(fmt::format("ROWS reads {}, the build says {}", r.rows, kBuiltRows));
+  r.trace_event = omu::events::to_string(*e);
+  r.trace_first = e->cycle > o.trace_span ? e->cycle - o.trace_span : 0;
+  r.trace_last = e->cycle + o.trace_span + 1;
+  progress.message(fmt::format("--trace-at {}: {}; tracing cycles {}..{}", o.trace_at, r.trace_event, r.trace_first,
+                               r.trace_last - 1));
+  return true;
+}
 
-  Drive d = drive_workload(sess, o, scans, updates, progress, r, {});
-  const omu::HwCounters& acc = d.acc;
-  const double sim_wall = d.sim_wall;
-  std::optional<omu::MapCheck>& last_check = d.last_check;
-  if (o.check == "final") progress.message("checked against OctoMap");
-
-  // ---- the map -----------------------------------------------------------------------------
-  if (sess.dut().tracing()) sess.dut().stop_trace();  // the window ran past the end
-  if (!o.trace.empty()) {
-    sess.bus().set_tick_hook({});
-    r.trace_last = std::min<uint64_t>(r.trace_last, sess.dut().cycle());
+// Traces the window [r.trace_first, r.trace_last) of the session's simulation.
+void arm_trace(Session& sess, const std::string& path, omu::SimReport& r) {
+  // The window: the hook runs once per cycle, before the rising edge of cycle dut().cycle().
+  auto& dut = sess.dut();
+  const uint64_t first = r.trace_first, last = r.trace_last;
+  sess.bus().set_tick_hook([&dut, first, last, path] {
+    const uint64_t c = dut.cycle();
+    if (c == first && !dut.tracing()) dut.start_trace(path);
+    if (c == last && dut.tracing()) dut.stop_trace();
+  });
+  if (first <= dut.cycle()) {  // the window starts during reset and set-up: trace from now
+    r.trace_first = dut.cycle();
+    dut.start_trace(path);
   }
-  const omu::HwCounters fin = drv.counters();
+}
+
+// ---- the map ---------------------------------------------------------------------------------
+// The accelerator's tree (from the last check, or walked now), the .ot/.bt files, and OctoMap's
+// own ray casting for the informational comparison. False: a file could not be written
+// (printed; exit status 2).
+bool export_map(const Options& o, const omu::MapConfig& cfg, const Workload& w, Drive& d, omu::Driver& drv,
+                omu::SimReport& r, Progress& progress) {
   std::vector<omu::Leaf> leaves;
-  if (last_check && last_check->walked) {
-    leaves = std::move(last_check->hw_leaves_list);
-    r.nodes = last_check->hw_nodes;
-    r.leaves = last_check->hw_leaves;
+  if (d.last_check && d.last_check->walked) {
+    leaves = std::move(d.last_check->hw_leaves_list);
+    r.nodes = d.last_check->hw_nodes;
+    r.leaves = d.last_check->hw_leaves;
   } else {
     const omu::TreeStats st = drv.walk_map([&](const omu::Leaf& l) { leaves.push_back(l); });
     r.nodes = st.nodes;
@@ -649,11 +609,11 @@ int run(const Options& o) {
     if (!o.bt.empty()) omu::write_bt(*hw_tree, o.bt);
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr, "omu-sim: error: %s\n", e.what());
-    return kExitUsage;
+    return false;
   }
-  if (o.check != "none" && !scans.empty()) {
+  if (o.check != "none" && !w.scans.empty()) {
     progress.message("running OctoMap with its own ray casting (informational comparison)");
-    const auto own = octomap_own(scans, o.res, o.max_range);
+    const auto own = octomap_own(w.scans, o.res, o.max_range);
     const omu::ClassCompare cc = omu::compare_classes(*hw_tree, own->tree());
     r.own_done = true;
     r.own_nodes = own->size();
@@ -665,11 +625,16 @@ int run(const Options& o) {
     r.own_ref_class_mismatches = cc.b_in_a_class_mismatches;
     r.own_ref_unknown = cc.b_unknown_in_a;
   }
+  return true;
+}
 
-  // ---- figures -----------------------------------------------------------------------------
+// ---- figures ---------------------------------------------------------------------------------
+// The counters summed over the scans (acc), the rows at the end (fin), and the rates at the clock.
+void fill_figures(const Options& o, const Workload& w, const omu::HwCounters& acc, const omu::HwCounters& fin,
+                  omu::SimReport& r) {
   r.checked = o.check != "none";
-  r.scans = scans.size();
-  r.points = total_points;
+  r.scans = w.scans.size();
+  r.points = w.total_points;
   r.points_rejected = acc.points_rejected;
   r.rays = acc.rays;
   r.voxel_updates = acc.voxel_updates;
@@ -697,17 +662,23 @@ int run(const Options& o) {
     r.frames_per_s_320x240 = double(r.points) / 76800.0 / r.time_s;
     r.updates_per_s = double(r.voxel_updates) / r.time_s;
   }
-  r.hw_errors = drv.errors().to_string();
-  r.assertion_error = sess.dut().error();
-  r.sim_wall_s = sim_wall;
+}
 
+// The verdict: exit status 1 for mismatches, refused updates, a fired assertion or an AXI4-Lite
+// protocol error.
+void decide_result(omu::SimReport& r) {
   std::vector<std::string> fails;
   if (r.mismatches) fails.push_back(fmt::format("{} mismatches against OctoMap", r.mismatches));
   if (r.refused)
     fails.push_back(fmt::format("{} updates refused: a PE memory is full (PE_ROWS_HWM reached {} rows); rebuild with "
                                 "more rows: cmake -DOMU_SIM_ROWS=<N>",
                                 r.refused, kBuiltRows));
-  if (r.assertion_error) fails.push_back("an RTL assertion fired (see the simulator's messages above)");
+  if (r.assertion_error)
+    fails.push_back(fmt::format("{} RTL assertion failure{} (the simulator printed which above)", r.assertion_failures,
+                                r.assertion_failures == 1 ? "" : "s"));
+  if (r.protocol_errors)
+    fails.push_back(fmt::format("{} AXI4-Lite protocol error{} seen by the bus model (first: {})", r.protocol_errors,
+                                r.protocol_errors == 1 ? "" : "s", r.first_protocol_error));
   if (!fails.empty()) {
     r.exit_code = kExitMismatch;
     r.result = "FAIL: " + fails[0];
@@ -716,28 +687,90 @@ int run(const Options& o) {
     r.exit_code = kExitOk;
     r.result = r.checked ? "PASS: the accelerator's map equals OctoMap's" : "NOT CHECKED (--check none)";
   }
-  r.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+}
 
+// The text report on stdout and the JSON file; false: writing the JSON failed (printed).
+bool write_reports(const Options& o, const omu::SimReport& r) {
   std::fputs(omu::format_text(r).c_str(), stdout);
   std::fflush(stdout);
-  if (!o.json.empty()) {
-    std::ofstream j(o.json, std::ios::trunc);
-    j << omu::format_json(r);
-    if (!j.flush()) {
-      std::fprintf(stderr, "omu-sim: error: %s: writing the JSON report failed\n", o.json.c_str());
-      return kExitUsage;
-    }
+  if (o.json.empty()) return true;
+  std::ofstream j(o.json, std::ios::trunc);
+  j << omu::format_json(r);
+  if (!j.flush()) {
+    std::fprintf(stderr, "omu-sim: error: %s: writing the JSON report failed\n", o.json.c_str());
+    return false;
   }
-  return r.exit_code;
+  return true;
+}
+
+int run(const Options& o) {
+  using Clock = std::chrono::steady_clock;
+  const auto t_start = Clock::now();
+  Progress progress(o.quiet);
+  omu::SimReport r;
+  r.input = o.updates.empty() ? o.input : o.updates;
+  r.resolution = o.res;
+  r.max_range = o.max_range;
+  r.mode = o.mode;
+  r.pes = o.pes;
+  r.check = o.check;
+  r.clock_ghz = o.clock_ghz;
+  r.ot_path = o.ot;
+  r.bt_path = o.bt;
+  r.json_path = o.json;
+
+  Workload w;
+  if (!read_input(o, r, w, progress)) return kExitUsage;
+
+  // ---- the accelerator -----------------------------------------------------------------------
+  omu::MapConfig cfg;
+  cfg.resolution = o.res;
+  cfg.max_range = o.max_range;
+  if (!choose_trace_window(o, cfg, w, r, progress)) return kExitUsage;
+  omu::events::clear();
+  Session sess(kBuiltRows, cfg, {}, 1, "omu-sim");
+  omu::Driver& drv = sess.drv();
+  if (!o.trace.empty()) arm_trace(sess, o.trace, r);
+  r.rows = drv.info().rows;
+  if (r.rows != kBuiltRows)
+    throw omu::DriverError(fmt::format("ROWS reads {}, the build says {}", r.rows, kBuiltRows));
+
+  Drive d = drive_workload(sess, o, w.scans, w.updates, progress, r, {});
+  if (o.check == "final") progress.message("checked against OctoMap");
+  if (sess.dut().tracing()) sess.dut().stop_trace();  // the window ran past the end
+  if (!o.trace.empty()) {
+    sess.bus().set_tick_hook({});
+    r.trace_last = std::min<uint64_t>(r.trace_last, sess.dut().cycle());
+  }
+  const omu::HwCounters fin = drv.counters();
+  if (!export_map(o, cfg, w, d, drv, r, progress)) return kExitUsage;
+
+  fill_figures(o, w, d.acc, fin, r);
+  r.hw_errors = drv.errors().to_string();
+  const omu::HarnessErrors he = sess.harness_errors();
+  r.assertion_error = he.assertions > 0;
+  r.assertion_failures = he.assertions;
+  r.protocol_errors = he.protocol;
+  r.first_protocol_error = he.first_protocol;
+  r.sim_wall_s = d.sim_wall;
+  decide_result(r);
+  r.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+  return write_reports(o, r) ? r.exit_code : kExitUsage;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Options o;
+  Flags f;
+  CLI::App app{"", "omu-sim"};
+  add_flags(app, o, f);
   try {
-    o = parse_args(argc, argv);
-  } catch (const UsageError& e) {
+    app.parse(argc, argv);
+    check_values(o, f);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);  // the help on stdout, status 0
+  } catch (const std::exception& e) {  // CLI::ParseError (CLI11's own exit codes are not used), UsageError
     std::fprintf(stderr, "omu-sim: error: %s\n%s(omu-sim --help for details)\n", e.what(), kUsage);
     return kExitUsage;
   }

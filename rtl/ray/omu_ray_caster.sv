@@ -28,6 +28,8 @@
 // set-up time stream at one voxel per cycle.
 //
 // Ports (a transfer is valid & ready at a rising edge of clk_i)
+//   clr_i        synchronous clear: the next edge drops every point in progress (front end,
+//                prepared slot, walker, output register) and returns to the reset state
 //   cfg_*_i      sampled with each accepted point (float32 bit patterns)
 //   pt_valid_i   point in. The source must not wait for pt_ready_o, and holds pt_valid_i
 //                and pt_i stable while pt_valid_i & !pt_ready_o (checked by PtHold_A).
@@ -54,6 +56,7 @@ module omu_ray_caster #(
 ) (
   input  logic          clk_i,
   input  logic          rst_ni,
+  input  logic          clr_i,
   input  logic [31:0]   cfg_scale_i,        // float32: 1/resolution (5.0 for 0.2 m)
   input  logic [31:0]   cfg_origin_x_i,     // float32 metres, world frame
   input  logic [31:0]   cfg_origin_y_i,
@@ -96,20 +99,21 @@ module omu_ray_caster #(
   logic [31:0] ns_d, ns_q;       // norm_sq
   logic        trunc_d, trunc_q;
   // Fixed point and DDA set-up
-  logic [3*FixW-1:0]   uo_d, uo_q;
-  logic [47:0]         ko_d, ko_q, ke_d, ke_q;
+  logic [3*FixW-1:0]   org_fix_d, org_fix_q;   // origin in fixed point (s.FracW per axis)
+  logic [47:0]         org_key_d, org_key_q;   // key of the origin voxel {z, y, x}
+  logic [47:0]         end_key_d, end_key_q;   // key of the end voxel
   logic [3*DeltaW-1:0] dp_d, dp_q;   // |d_i|, 1 for a zero axis
   logic [3*NW-1:0]     n_d, n_q;
   logic [2:0]          neg_d, neg_q, zero_d, zero_q, pri_d, pri_q;
   logic [3*ProdW-1:0]  prod_d, prod_q;   // prod_{j != i} |d_j|
   // Prepared ray (the walker's input slot)
   logic                prep_valid_d, prep_valid_q;
-  logic [47:0]         pko_d, pko_q, pke_d, pke_q;
-  logic [3*TW-1:0]     pt_d, pt_q;
-  logic [3*IncW-1:0]   pinc_d, pinc_q;
-  logic [DW-1:0]       pdd_d, pdd_q;
-  logic [2:0]          pneg_d, pneg_q, pzero_d, pzero_q, ppri_d, ppri_q;
-  logic                phit_d, phit_q;
+  logic [47:0]         prep_org_key_d, prep_org_key_q, prep_end_key_d, prep_end_key_q;  // keys
+  logic [3*TW-1:0]     prep_t_d, prep_t_q;       // first crossing per axis (tMax, scaled)
+  logic [3*IncW-1:0]   prep_inc_d, prep_inc_q;   // crossing increment per axis (tDelta)
+  logic [DW-1:0]       prep_dd_d, prep_dd_q;     // D = prod |d_i|: t = 1 on the crossings' scale
+  logic [2:0]          prep_neg_d, prep_neg_q, prep_zero_d, prep_zero_q, prep_pri_d, prep_pri_q;
+  logic                prep_hit_d, prep_hit_q;
   logic                prep_take;
 
   // Pulses (registered)
@@ -142,19 +146,20 @@ module omu_ray_caster #(
   end
 
   for (genvar i = 0; i < 3; i++) begin : gen_fp
-    omu_ray_fadd u_add (
+    omu_fp_add u_add (
       .a_i (add_a[32*i +: 32]),
       .b_i (add_b[32*i +: 32]),
       .y_o (add_y[32*i +: 32])
     );
-    omu_ray_fmul u_mul (
+    omu_fp_mul u_mul (
       .a_i (mul_a[32*i +: 32]),
       .b_i (mul_b[32*i +: 32]),
       .y_o (mul_y[32*i +: 32])
     );
-    omu_ray_fdiv u_div (
+    omu_fp_div u_div (
       .clk_i   (clk_i),
       .rst_ni  (rst_ni),
+      .clr_i   (clr_i),
       .start_i (div_start),
       .a_i     (dif_q[32*i +: 32]),
       .b_i     (sqrt_y),
@@ -163,23 +168,24 @@ module omu_ray_caster #(
     );
   end : gen_fp
 
-  omu_ray_fsqrt u_sqrt (
+  omu_fp_sqrt u_sqrt (
     .clk_i   (clk_i),
     .rst_ni  (rst_ni),
+    .clr_i   (clr_i),
     .start_i (sqrt_start),
     .a_i     (ns_q),
     .busy_o  (sqrt_busy),
     .y_o     (sqrt_y)
   );
 
-  omu_ray_fle_sq u_le (
+  omu_fp_le_sq u_le (
     .s_i  (ns_q),
     .m_i  (mr_q),
     .le_o (le)
   );
 
   // NaN, a sign bit (m <= 0 incl. -0), +0 and +Inf: no limit
-  assign no_limit = (mr_q[30:23] == 8'hff) || mr_q[31] || (mr_q[30:0] == '0);
+  assign no_limit = omu_fp_pkg::is_inf_or_nan(mr_q) || mr_q[31] || omu_fp_pkg::is_zero(mr_q);
 
   // ---------------------------------------------------------------------------------------------
   // Fixed-point conversion: the origin in FeCheck, the end in FeEnd
@@ -202,8 +208,10 @@ module omu_ray_caster #(
     );
   end : gen_fix
 
-  assign nan_in = (end_q[30:23] == 8'hff) || (end_q[62:55] == 8'hff) || (end_q[94:87] == 8'hff) ||
-                  (org_q[30:23] == 8'hff) || (org_q[62:55] == 8'hff) || (org_q[94:87] == 8'hff);
+  assign nan_in = omu_fp_pkg::is_inf_or_nan(end_q[31:0])  || omu_fp_pkg::is_inf_or_nan(end_q[63:32]) ||
+                  omu_fp_pkg::is_inf_or_nan(end_q[95:64]) ||
+                  omu_fp_pkg::is_inf_or_nan(org_q[31:0])  || omu_fp_pkg::is_inf_or_nan(org_q[63:32]) ||
+                  omu_fp_pkg::is_inf_or_nan(org_q[95:64]);
 
   // DDA set-up from the end point's fixed-point value (FeEnd)
   logic [3*(FixW+1)-1:0] dfix;       // end - origin, axis i at [(FixW+1)*i +: FixW+1]
@@ -215,15 +223,15 @@ module omu_ray_caster #(
   always_comb begin
     for (int i = 0; i < 3; i++) begin
       dfix[(FixW+1)*i +: FixW+1] = {fx[FixW*i + FixW - 1], fx[FixW*i +: FixW]} -
-                                   {uo_q[FixW*i + FixW - 1], uo_q[FixW*i +: FixW]};
+                                   {org_fix_q[FixW*i + FixW - 1], org_fix_q[FixW*i +: FixW]};
       s_neg[i]  = dfix[(FixW+1)*i + FixW];
       s_zero[i] = dfix[(FixW+1)*i +: FixW+1] == '0;
       s_delta[DeltaW*i +: DeltaW] = s_neg[i] ? DeltaW'(-dfix[(FixW+1)*i +: FixW+1])
                                              : DeltaW'(dfix[(FixW+1)*i +: FixW+1]);
       s_dp[DeltaW*i +: DeltaW]    = s_zero[i] ? DeltaW'(1) : s_delta[DeltaW*i +: DeltaW];
       // Distance from the origin to its first border in the step direction, in voxels << FracW
-      s_n[NW*i +: NW] = s_neg[i] ? {1'b0, uo_q[FixW*i +: FracW]}
-                                 : (NW'(1) << FracW) - {1'b0, uo_q[FixW*i +: FracW]};
+      s_n[NW*i +: NW] = s_neg[i] ? {1'b0, org_fix_q[FixW*i +: FracW]}
+                                 : (NW'(1) << FracW) - {1'b0, org_fix_q[FixW*i +: FracW]};
     end
   end
 
@@ -259,9 +267,9 @@ module omu_ray_caster #(
     sq_d    = sq_q;
     ns_d    = ns_q;
     trunc_d = trunc_q;
-    uo_d    = uo_q;
-    ko_d    = ko_q;
-    ke_d    = ke_q;
+    org_fix_d    = org_fix_q;
+    org_key_d    = org_key_q;
+    end_key_d    = end_key_q;
     dp_d    = dp_q;
     n_d     = n_q;
     neg_d   = neg_q;
@@ -274,15 +282,15 @@ module omu_ray_caster #(
     rej_range_d = 1'b0;
     ray_d       = 1'b0;
     prep_valid_d = prep_valid_q && !prep_take;
-    pko_d   = pko_q;
-    pke_d   = pke_q;
-    pt_d    = pt_q;
-    pinc_d  = pinc_q;
-    pdd_d   = pdd_q;
-    pneg_d  = pneg_q;
-    pzero_d = pzero_q;
-    ppri_d  = ppri_q;
-    phit_d  = phit_q;
+    prep_org_key_d   = prep_org_key_q;
+    prep_end_key_d   = prep_end_key_q;
+    prep_t_d    = prep_t_q;
+    prep_inc_d  = prep_inc_q;
+    prep_dd_d   = prep_dd_q;
+    prep_neg_d  = prep_neg_q;
+    prep_zero_d = prep_zero_q;
+    prep_pri_d  = prep_pri_q;
+    prep_hit_d  = prep_hit_q;
 
     unique case (fe_q)
       FeIdle: begin
@@ -297,8 +305,8 @@ module omu_ray_caster #(
       end
       FeCheck: begin
         // NaN/Inf first, then the origin key range; p - o for the max-range test
-        uo_d  = fx;
-        ko_d  = fx_key;
+        org_fix_d  = fx;
+        org_key_d  = fx_key;
         dif_d = add_y;
         if (nan_in) begin
           rej_nan_d = 1'b1;
@@ -351,7 +359,7 @@ module omu_ray_caster #(
         fe_d  = FeEnd;
       end
       FeEnd: begin
-        ke_d   = fx_key;
+        end_key_d   = fx_key;
         neg_d  = s_neg;
         zero_d = s_zero;
         dp_d   = s_dp;
@@ -375,17 +383,17 @@ module omu_ray_caster #(
         if (!prep_valid_q || prep_take) begin
           prep_valid_d = 1'b1;
           ray_d        = 1'b1;
-          pko_d   = ko_q;
-          pke_d   = ke_q;
+          prep_org_key_d   = org_key_q;
+          prep_end_key_d   = end_key_q;
           for (int i = 0; i < 3; i++) begin
-            pt_d[TW*i +: TW]       = TW'(n_q[NW*i +: NW] * prod_q[ProdW*i +: ProdW]);
-            pinc_d[IncW*i +: IncW] = {prod_q[ProdW*i +: ProdW], FracW'(0)};
+            prep_t_d[TW*i +: TW]       = TW'(n_q[NW*i +: NW] * prod_q[ProdW*i +: ProdW]);
+            prep_inc_d[IncW*i +: IncW] = {prod_q[ProdW*i +: ProdW], FracW'(0)};
           end
-          pdd_d   = dp_q[0 +: DeltaW] * prod_q[0 +: ProdW];
-          pneg_d  = neg_q;
-          pzero_d = zero_q;
-          ppri_d  = pri_q;
-          phit_d  = !trunc_q;
+          prep_dd_d   = dp_q[0 +: DeltaW] * prod_q[0 +: ProdW];
+          prep_neg_d  = neg_q;
+          prep_zero_d = zero_q;
+          prep_pri_d  = pri_q;
+          prep_hit_d  = !trunc_q;
           fe_d    = FeIdle;
         end
       end
@@ -395,6 +403,12 @@ module omu_ray_caster #(
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
+      fe_q         <= FeIdle;
+      prep_valid_q <= 1'b0;
+      rej_nan_q    <= 1'b0;
+      rej_range_q  <= 1'b0;
+      ray_q        <= 1'b0;
+    end else if (clr_i) begin
       fe_q         <= FeIdle;
       prep_valid_q <= 1'b0;
       rej_nan_q    <= 1'b0;
@@ -419,24 +433,24 @@ module omu_ray_caster #(
     sq_q    <= sq_d;
     ns_q    <= ns_d;
     trunc_q <= trunc_d;
-    uo_q    <= uo_d;
-    ko_q    <= ko_d;
-    ke_q    <= ke_d;
+    org_fix_q    <= org_fix_d;
+    org_key_q    <= org_key_d;
+    end_key_q    <= end_key_d;
     dp_q    <= dp_d;
     n_q     <= n_d;
     neg_q   <= neg_d;
     zero_q  <= zero_d;
     pri_q   <= pri_d;
     prod_q  <= prod_d;
-    pko_q   <= pko_d;
-    pke_q   <= pke_d;
-    pt_q    <= pt_d;
-    pinc_q  <= pinc_d;
-    pdd_q   <= pdd_d;
-    pneg_q  <= pneg_d;
-    pzero_q <= pzero_d;
-    ppri_q  <= ppri_d;
-    phit_q  <= phit_d;
+    prep_org_key_q   <= prep_org_key_d;
+    prep_end_key_q   <= prep_end_key_d;
+    prep_t_q    <= prep_t_d;
+    prep_inc_q  <= prep_inc_d;
+    prep_dd_q   <= prep_dd_d;
+    prep_neg_q  <= prep_neg_d;
+    prep_zero_q <= prep_zero_d;
+    prep_pri_q  <= prep_pri_d;
+    prep_hit_q  <= prep_hit_d;
   end
 
   // ---------------------------------------------------------------------------------------------
@@ -448,17 +462,18 @@ module omu_ray_caster #(
   omu_ray_dda #(.FracW(FracW)) u_dda (
     .clk_i            (clk_i),
     .rst_ni           (rst_ni),
+    .clr_i            (clr_i),
     .ray_valid_i      (prep_valid_q),
     .ray_ready_o      (dda_ready),
-    .ray_origin_key_i (pko_q),
-    .ray_end_key_i    (pke_q),
-    .ray_t_i          (pt_q),
-    .ray_inc_i        (pinc_q),
-    .ray_d_i          (pdd_q),
-    .ray_neg_i        (pneg_q),
-    .ray_zero_i       (pzero_q),
-    .ray_pri_i        (ppri_q),
-    .ray_hit_i        (phit_q),
+    .ray_origin_key_i (prep_org_key_q),
+    .ray_end_key_i    (prep_end_key_q),
+    .ray_t_i          (prep_t_q),
+    .ray_inc_i        (prep_inc_q),
+    .ray_d_i          (prep_dd_q),
+    .ray_neg_i        (prep_neg_q),
+    .ray_zero_i       (prep_zero_q),
+    .ray_pri_i        (prep_pri_q),
+    .ray_hit_i        (prep_hit_q),
     .vox_valid_o      (vox_valid_o),
     .vox_ready_i      (vox_ready_i),
     .vox_key_o        (vox_key_o),
@@ -476,8 +491,8 @@ module omu_ray_caster #(
   // ---------------------------------------------------------------------------------------------
   `OMU_ASSERT_INIT(FracWRange_A, FracW >= 8 && FracW <= 26)
   `OMU_ASSERT_INIT(TieRuleRange_A, TieRule <= 2)
-  // The source holds the point while stalled.
-  `OMU_ASSERT(PtHold_A, pt_valid_i && !pt_ready_o |=> pt_valid_i && $stable(pt_i))
+  // The source holds the point while stalled (a clear empties the source too).
+  `OMU_ASSERT(PtHold_A, pt_valid_i && !pt_ready_o && !clr_i |=> pt_valid_i && $stable(pt_i))
   // One outcome per point.
   `OMU_ASSERT(OnePulse_A, $onehot0({rej_nan_o, rej_range_o, ray_o}))
   // The dividers and the square root finish before their results are used.

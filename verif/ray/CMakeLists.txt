@@ -5,9 +5,8 @@
 # soft-float vs the host FPU, keys vs coordToKeyChecked, max range vs OctoMap's float code,
 # millions of random rays by category and every ray of the real scans.
 add_executable(test_ray_vs_octomap test_ray_vs_octomap.cpp test_ray_model.cpp)
-target_link_libraries(test_ray_vs_octomap PRIVATE omu_model omu_ref omu_sim GTest::gtest GTest::gtest_main)
+target_link_libraries(test_ray_vs_octomap PRIVATE omu_model omu_ref omu_tb)
 target_include_directories(test_ray_vs_octomap PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_ray_vs_octomap PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
 gtest_discover_tests(test_ray_vs_octomap
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   PROPERTIES TIMEOUT 300 ENVIRONMENT "OMU_DATA=${OMU_DATA_DIR}"
@@ -17,9 +16,8 @@ gtest_discover_tests(test_ray_vs_octomap
 # demanding equality: binary64 ops and the integer step vs the host FPU, keys, max range,
 # rays by category at 0.05/0.1/0.15/0.2/0.3 m, a resolution sweep, every ray of the real data.
 add_executable(test_ray_exact test_ray_exact.cpp)
-target_link_libraries(test_ray_exact PRIVATE omu_model omu_ref omu_sim GTest::gtest GTest::gtest_main)
+target_link_libraries(test_ray_exact PRIVATE omu_model omu_ref omu_tb)
 target_include_directories(test_ray_exact PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_ray_exact PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
 gtest_discover_tests(test_ray_exact
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   PROPERTIES TIMEOUT 300 ENVIRONMENT "OMU_DATA=${OMU_DATA_DIR}"
@@ -31,38 +29,22 @@ omu_add_tb(test_ray_caster TOP omu_ray_caster
   SOURCES test_ray_caster.cpp
   LIBS omu_model omu_ref)
 target_include_directories(test_ray_caster PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_ray_caster PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
 
 # The same testbench on another parameter set: FracW 16, ties to the higher axis.
 omu_add_tb(test_ray_caster_f16 TOP omu_ray_caster
   SOURCES test_ray_caster.cpp
-  ARGS -GFracW=16 -GTieRule=0
+  PARAMS FracW=16 TieRule=0
   LIBS omu_model omu_ref)
 target_include_directories(test_ray_caster_f16 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_ray_caster_f16 PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data"
-  OMU_RAY_FRACW=16 OMU_RAY_TIE=0)
 
 # test_ray_dda_exact: omu_ray_dda_exact (the bit-exact walker of OctoMap's computeRayKeys)
 # against omu::exact. The module is not in rtl/omu.f yet (its set-up is still to be written),
-# so it is verilated here from its own sources with the flags of omu_verilate.
-add_executable(test_ray_dda_exact test_ray_dda_exact.cpp)
-target_link_libraries(test_ray_dda_exact PRIVATE omu_sim omu_model omu_ref GTest::gtest GTest::gtest_main)
+# so its file is added to this testbench's Verilator run.
+omu_add_tb(test_ray_dda_exact TOP omu_ray_dda_exact
+  SOURCES test_ray_dda_exact.cpp
+  ARGS ${CMAKE_SOURCE_DIR}/rtl/ray/omu_ray_dda_exact.sv ${CMAKE_CURRENT_SOURCE_DIR}/test_ray_dda_exact.vlt
+  LIBS omu_model omu_ref TIMEOUT 300)
 target_include_directories(test_ray_dda_exact PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(test_ray_dda_exact PRIVATE OMU_REPO_DATA="${CMAKE_SOURCE_DIR}/data")
-verilate(test_ray_dda_exact
-  TOP_MODULE omu_ray_dda_exact
-  PREFIX Vomu_ray_dda_exact
-  SOURCES ${CMAKE_SOURCE_DIR}/lint/omu.vlt ${CMAKE_CURRENT_SOURCE_DIR}/test_ray_dda_exact.vlt
-          ${CMAKE_SOURCE_DIR}/rtl/omu_pkg.sv ${CMAKE_SOURCE_DIR}/rtl/ray/omu_ray_dda_exact.sv
-  INCLUDE_DIRS ${OMU_RTL_INCDIRS}
-  TRACE_FST
-  THREADS ${VL_THREADS}
-  DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_ray_dda_exact_vl
-  VERILATOR_ARGS --assert -Wall --x-assign unique --x-initial unique --trace-structs)
-gtest_discover_tests(test_ray_dda_exact
-  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-  PROPERTIES TIMEOUT 300 ENVIRONMENT "OMU_DATA=${OMU_DATA_DIR}"
-  DISCOVERY_TIMEOUT 60)
 
 # omu_ray_dda_exact is not in rtl/omu.f yet, so `make lint` and `make synth` do not read it:
 # the Verilator build above lints it (-Wall), and Yosys reads and elaborates it here (proc,

@@ -4,17 +4,16 @@
 // omu_ray_caster against its bit-exact C++ model (omu::RayCasterModel): random rays of every
 // category (axis-aligned, diagonal, near-tie, short/long, max-range truncated, NaN/Inf and
 // out-of-range points, origin key == end key) under a matrix of source idles x sink
-// back-pressure, directed cases, reset in the middle of a ray, the first points of the real
-// scan, and the throughput (cycles per voxel) and per-point cost.
+// back-pressure, directed cases, reset and synchronous clear in the middle of a ray, the first
+// points of the real scan, and the throughput (cycles per voxel) and per-point cost.
 // Replay a random test with the OMU_SEED printed in its output; OMU_TRACE=1 writes an FST.
 // Built twice (verif/ray/CMakeLists.txt): the default parameters, and FracW = 16 with the
-// higher-axis tie rule (OMU_RAY_FRACW, OMU_RAY_TIE).
+// higher-axis tie rule (PARAMS FracW=16 TieRule=0: OMU_PARAM_FRACW, OMU_PARAM_TIERULE).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -25,14 +24,16 @@
 #include "ray_driver.h"
 #include "ray_gen.h"
 
-#ifndef OMU_RAY_FRACW
-#define OMU_RAY_FRACW 20
+// Without PARAMS the model is verilated with the RTL's defaults: FracW 20, TieRule 1.
+#ifndef OMU_PARAM_FRACW
+#define OMU_PARAM_FRACW 20
+static_assert(omu::kRayFracW == 20, "the RTL's default FracW");
 #endif
-#ifndef OMU_RAY_TIE
-#define OMU_RAY_TIE 1
+#ifndef OMU_PARAM_TIERULE
+#define OMU_PARAM_TIERULE 1
 #endif
 // Distinct test names for the second parameter set (ctest lists both executables).
-#if OMU_RAY_FRACW != 20 || OMU_RAY_TIE != 1
+#if OMU_PARAM_FRACW != 20 || OMU_PARAM_TIERULE != 1
 #define RayCasterTest RayCasterAltParamsTest
 #define RayMatrix RayMatrixAltParams
 #define Handshake HandshakeAltParams
@@ -41,22 +42,15 @@
 using omu::RayConfig;
 using omu::RayPoint;
 using omu::f32_bits;
-using omu::tb::RayPattern;
+using omu::tb::Pattern;
+namespace patterns = omu::tb::patterns;
 using Driver = omu::tb::RayDriver<Vomu_ray_caster>;
 namespace rt = omu::raytest;
 
 namespace {
 
-constexpr unsigned kFracW = OMU_RAY_FRACW;
-constexpr omu::TieRule kTie = static_cast<omu::TieRule>(OMU_RAY_TIE);
-
-std::string test_name() { return omu::current_test_name(); }
-
-void print_replay(uint64_t seed) {
-  std::printf("[ray] seed %llu, replay: OMU_SEED=%llu ./%s --gtest_filter='%s'\n", (unsigned long long)seed,
-              (unsigned long long)seed, kFracW == 20 && kTie == omu::TieRule::kLargerDeltaFirst ? "test_ray_caster" : "test_ray_caster_f16",
-              test_name().c_str());
-}
+constexpr unsigned kFracW = OMU_PARAM_FRACW;
+constexpr omu::TieRule kTie = static_cast<omu::TieRule>(OMU_PARAM_TIERULE);
 
 RayConfig make_cfg(float scale, const float o[3], float max_range) {
   RayConfig c;
@@ -75,12 +69,11 @@ RayPoint make_pt(const float p[3]) {
 // ---------------------------------------------------------------------------------------------
 // Random rays under the handshake matrix
 // ---------------------------------------------------------------------------------------------
-class RayMatrix : public ::testing::TestWithParam<RayPattern> {};
+class RayMatrix : public ::testing::TestWithParam<Pattern> {};
 
 TEST_P(RayMatrix, RandomRaysMatchModel) {
-  const RayPattern pat = GetParam();
-  const uint64_t seed = omu::test_seed(0x7a1 + uint64_t(pat.src_idle_pct) * 131 + uint64_t(pat.sink_stall_pct));
-  print_replay(seed);
+  const Pattern pat = GetParam();
+  const uint64_t seed = omu::tb::seed(0x7a1 + uint64_t(pat.src.pct()) * 131 + uint64_t(pat.sink.pct()));
   omu::Dut<Vomu_ray_caster> dut;
   Driver drv(dut, pat, seed, kFracW, kTie);
   rt::Rng rng(seed);
@@ -103,23 +96,18 @@ TEST_P(RayMatrix, RandomRaysMatchModel) {
     drv.push(make_cfg(scale, o, mr), make_pt(p));
   }
   ASSERT_TRUE(drv.run()) << "timeout";
-  drv.expect_equal(std::string("pattern ") + pat.name);
+  drv.expect_equal("pattern " + pat.name);
   const auto& mc = drv.model_counters();
   std::printf("[ray] %s: %d points (%llu rays, %llu truncated, %llu NaN/Inf, %llu range), %llu voxels, "
               "%llu busy cycles\n",
-              pat.name, n, (unsigned long long)mc.rays, (unsigned long long)mc.truncated,
+              pat.name.c_str(), n, (unsigned long long)mc.rays, (unsigned long long)mc.truncated,
               (unsigned long long)mc.rej_nan, (unsigned long long)mc.rej_range, (unsigned long long)drv.voxels(),
               (unsigned long long)drv.busy_cycles());
 }
 
-const RayPattern kPatterns[] = {
-    {"src0_sink0", 0, 0},   {"src0_sink30", 0, 30},   {"src0_sink80", 0, 80},
-    {"src30_sink0", 30, 0}, {"src30_sink30", 30, 30}, {"src30_sink80", 30, 80},
-    {"src80_sink0", 80, 0}, {"src80_sink30", 80, 30}, {"src80_sink80", 80, 80},
-};
-
-INSTANTIATE_TEST_SUITE_P(Handshake, RayMatrix, ::testing::ValuesIn(kPatterns),
-                         [](const ::testing::TestParamInfo<RayPattern>& i) { return std::string(i.param.name); });
+// Source idles x sink stalls of 0, 30 and 80 %: src0_sink0 ... src80_sink80.
+INSTANTIATE_TEST_SUITE_P(Handshake, RayMatrix, ::testing::ValuesIn(patterns::random_grid({0, 30, 80})),
+                         [](const ::testing::TestParamInfo<Pattern>& i) { return i.param.name; });
 
 // ---------------------------------------------------------------------------------------------
 // Directed cases
@@ -130,7 +118,7 @@ class RayCasterTest : public ::testing::Test {
 };
 
 TEST_F(RayCasterTest, DirectedCases) {
-  Driver drv(dut, {"none", 0, 0}, 1, kFracW, kTie);
+  Driver drv(dut, patterns::none(), 1, kFracW, kTie);
   const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
   struct Case {
     float o[3], p[3], mr, scale;
@@ -170,17 +158,16 @@ TEST_F(RayCasterTest, DirectedCases) {
 }
 
 TEST_F(RayCasterTest, ResetInTheMiddleOfARay) {
-  const uint64_t seed = omu::test_seed(77);
-  print_replay(seed);
+  const uint64_t seed = omu::tb::seed(77);
   {
-    Driver drv(dut, {"none", 0, 0}, seed, kFracW, kTie);
+    Driver drv(dut, patterns::none(), seed, kFracW, kTie);
     const float o[3] = {0.1f, 0.2f, 0.3f}, p[3] = {80.0f, -40.0f, 20.0f};
     drv.push(make_cfg(5, o, 0), make_pt(p));
     drv.run(200);  // stops in the middle of the walk
     EXPECT_FALSE(dut->idle_o);
   }
   // A new driver resets the DUT; everything afterwards must be exact again.
-  Driver drv(dut, {"reset", 20, 20}, seed, kFracW, kTie);
+  Driver drv(dut, patterns::both_random(20, 20), seed, kFracW, kTie);
   EXPECT_TRUE(dut->idle_o);
   EXPECT_FALSE(dut->vox_valid_o);
   rt::Rng rng(seed);
@@ -193,11 +180,50 @@ TEST_F(RayCasterTest, ResetInTheMiddleOfARay) {
   drv.expect_equal("after reset");
 }
 
+// The synchronous clear (omu_top's soft reset) in the middle of a walk, of the square root and
+// of the divisions of a truncated ray: one cycle of clr_i returns the ray caster to its reset
+// state (no asynchronous reset in between), and every later ray is exact again.
+TEST_F(RayCasterTest, ClearInTheMiddleOfARay) {
+  const uint64_t seed = omu::tb::seed(78);
+  struct Phase {
+    const char* what;
+    float mr;
+    unsigned cycles;  // cycles to run before the clear
+  };
+  const Phase phases[] = {{"walk", 0, 200}, {"sqrt", 2, 12}, {"div", 2, 45}};
+  rt::Rng rng(seed);
+  bool reset = true;
+  for (const Phase& ph : phases) {
+    {
+      Driver drv(dut, patterns::none(), seed, kFracW, kTie, reset);
+      reset = false;
+      const float o[3] = {0.1f, 0.2f, 0.3f}, p[3] = {80.0f, -40.0f, 20.0f};
+      drv.push(make_cfg(5, o, ph.mr), make_pt(p));
+      drv.run(ph.cycles);
+      EXPECT_FALSE(dut->idle_o) << ph.what;
+    }
+    dut->clr_i = 1;
+    dut.tick();
+    dut->clr_i = 0;
+    dut.eval();
+    EXPECT_TRUE(dut->idle_o) << ph.what;
+    EXPECT_FALSE(dut->vox_valid_o) << ph.what;
+    Driver drv(dut, patterns::both_random(20, 20), seed, kFracW, kTie, false);
+    for (int i = 0; i < 30; ++i) {
+      float o[3], p[3], mr;
+      rt::make_ray(i % 3 ? rt::Cat::kRandom : rt::Cat::kMaxRange, rng, 5.0f, o, p, &mr);
+      drv.push(make_cfg(5, o, mr), make_pt(p));
+    }
+    ASSERT_TRUE(drv.run());
+    drv.expect_equal(std::string("after a clear in the ") + ph.what);
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Throughput and per-point cost
 // ---------------------------------------------------------------------------------------------
 TEST_F(RayCasterTest, ThroughputLongRays) {
-  Driver drv(dut, {"none", 0, 0}, 5, kFracW, kTie);
+  Driver drv(dut, patterns::none(), 5, kFracW, kTie);
   rt::Rng rng(5);
   for (int i = 0; i < 40; ++i) {
     float o[3], d[3];
@@ -220,7 +246,7 @@ TEST_F(RayCasterTest, ThroughputLongRays) {
 TEST_F(RayCasterTest, ThroughputTruncatedRays) {
   // Max range 30 m at 0.2 m: truncated rays of >= 150 voxels; the square root and divisions of
   // the next ray hide behind the walk of the current one.
-  Driver drv(dut, {"none", 0, 0}, 6, kFracW, kTie);
+  Driver drv(dut, patterns::none(), 6, kFracW, kTie);
   rt::Rng rng(6);
   for (int i = 0; i < 40; ++i) {
     float o[3], d[3];
@@ -252,7 +278,7 @@ TEST_F(RayCasterTest, PerPointCost) {
   const Kind kinds[] = {{"no max range", 0.0f, 0.05f}, {"max range, inside", 30.0f, 0.05f},
                         {"max range, truncated", 0.01f, 0.05f}};
   for (const Kind& k : kinds) {
-    Driver drv(dut, {"none", 0, 0}, 7, kFracW, kTie);
+    Driver drv(dut, patterns::none(), 7, kFracW, kTie);
     const int n = 200;
     for (int i = 0; i < n; ++i) {
       const float o[3] = {0.01f, 0.01f, 0.01f}, p[3] = {0.01f + k.len, 0.01f, 0.01f};
@@ -265,7 +291,7 @@ TEST_F(RayCasterTest, PerPointCost) {
   }
   // Latency of one isolated ray: point accepted -> first voxel valid.
   for (const Kind& k : kinds) {
-    Driver drv(dut, {"none", 0, 0}, 8, kFracW, kTie);
+    Driver drv(dut, patterns::none(), 8, kFracW, kTie);
     const float o[3] = {0.1f, 0.1f, 0.1f}, p[3] = {2.1f, 0.1f, 0.1f};
     const float mr = k.mr == 0.01f ? 1.0f : k.mr;  // truncated at 1 m: voxels to see
     drv.push(make_cfg(5, o, mr), make_pt(p));
@@ -293,8 +319,9 @@ TEST_F(RayCasterTest, PerPointCost) {
 // Real data: the first points of the embedded scan (sensor at the voxel corner 0,0,0)
 // ---------------------------------------------------------------------------------------------
 TEST_F(RayCasterTest, ScanDatPrefixMatchesModel) {
-  const auto scans = omu::ref::load_scan_dat(std::string(OMU_REPO_DATA) + "/scan.dat.bz2");
-  Driver drv(dut, {"scan", 10, 10}, 9, kFracW, kTie);
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const auto scans = omu::ref::load_scan_dat(dat);
+  Driver drv(dut, patterns::both_random(10, 10), 9, kFracW, kTie);
   const auto& s = scans.front();
   const float o[3] = {s.origin.x(), s.origin.y(), s.origin.z()};
   const size_t n = std::min<size_t>(s.points.size(), 1500);
@@ -310,7 +337,7 @@ TEST_F(RayCasterTest, ScanDatPrefixMatchesModel) {
 // Cycles per voxel on the real scans, sink always ready, points back to back.
 uint64_t scan_run(omu::Dut<Vomu_ray_caster>& dut, const std::vector<omu::ref::Scan>& scans, float scale, float mr,
                   size_t max_points, const char* label) {
-  Driver drv(dut, {"none", 0, 0}, 10, kFracW, kTie);
+  Driver drv(dut, patterns::none(), 10, kFracW, kTie);
   size_t n = 0;
   for (const auto& s : scans) {
     const float o[3] = {s.origin.x(), s.origin.y(), s.origin.z()};
@@ -335,15 +362,14 @@ TEST_F(RayCasterTest, RealScanThroughput) {
   const bool full = full_env && *full_env && std::string(full_env) != "0";
   const size_t lim = full ? ~size_t(0) : 4000;
   const size_t scans = full ? 0 : 1;
-  const auto dat = omu::ref::load_scan_dat(std::string(OMU_REPO_DATA) + "/scan.dat.bz2");
+  OMU_REQUIRE_DATA(fdat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const auto dat = omu::ref::load_scan_dat(fdat);
   scan_run(dut, dat, 5.0f, 0.0f, lim, "scan.dat 0.2 m");
   scan_run(dut, dat, 10.0f, 0.0f, lim, "scan.dat 0.1 m");
-  const char* d = std::getenv("OMU_DATA");
-  if (!d || !*d) GTEST_SKIP() << "OMU_DATA unset: 3DTK / 7-Scenes part skipped";
-  const std::string f3 = std::string(d) + "/3dtk_dat/3dtk_dat_3scans_registered.graph";
-  const std::string f7 = std::string(d) + "/7scenes_tsdf_fusion/7scenes_10frames_sub4.graph";
-  if (std::ifstream(f3).good()) scan_run(dut, omu::ref::load_graph(f3, scans), 5.0f, 30.0f, lim, "3dtk 0.2 m mr30");
-  if (std::ifstream(f7).good()) scan_run(dut, omu::ref::load_graph(f7, scans), 20.0f, 0.0f, lim, "7scenes 0.05 m");
+  OMU_REQUIRE_DATA(f3, omu::tb::DataSet::kShared, "3dtk_dat/3dtk_dat_3scans_registered.graph");
+  scan_run(dut, omu::ref::load_graph(f3, scans), 5.0f, 30.0f, lim, "3dtk 0.2 m mr30");
+  OMU_REQUIRE_DATA(f7, omu::tb::DataSet::kShared, "7scenes_tsdf_fusion/7scenes_10frames_sub4.graph");
+  scan_run(dut, omu::ref::load_graph(f7, scans), 20.0f, 0.0f, lim, "7scenes 0.05 m");
 }
 
 }  // namespace

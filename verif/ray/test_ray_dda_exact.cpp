@@ -14,7 +14,6 @@
 #include <cinttypes>
 #include <cstdio>
 #include <deque>
-#include <ostream>
 #include <string>
 #include <vector>
 
@@ -26,6 +25,8 @@
 #include "omu/sim/dut.h"
 #include "ray_gen.h"
 #include "ray_gen_exact.h"
+#include "data.h"
+#include "tb.h"
 
 using omu::Key;
 using omu::f32_bits;
@@ -111,12 +112,8 @@ void drive_ray(Dut& d, const Prepared& r) {
   d->ray_hit_i = r.hit;
 }
 
-struct Pattern {
-  unsigned src_idle_pct, sink_stall_pct;
-};
-void PrintTo(const Pattern& p, std::ostream* os) {
-  *os << "idle " << p.src_idle_pct << " %, stall " << p.sink_stall_pct << " %";
-}
+using omu::Pattern;
+namespace patterns = omu::patterns;
 
 struct RunResult {
   uint64_t rays = 0, voxels = 0, mismatches = 0, over_limit = 0, slow = 0, cycles = 0;
@@ -131,8 +128,10 @@ uint64_t rtl_t(Dut& d, int i) {
 uint64_t unord(uint64_t o) { return (o >> 63) ? (o & ~dp::kSign) : ~o; }
 
 // Streams `rays` through the walker and compares every voxel with the model.
-RunResult run(Dut& d, const std::vector<Prepared>& rays, Pattern pat, Rng& rng, uint64_t max_cycles = 0) {
+RunResult run(Dut& d, const std::vector<Prepared>& rays, const Pattern& pat, Rng& rng, uint64_t max_cycles = 0) {
   RunResult res;
+  omu::Throttle src(pat.src), sink(pat.sink);
+  omu::Dice dice(rng());
   std::deque<std::pair<Key, bool>> expect;
   uint64_t expect_limit = 0;
   for (const Prepared& r : rays) {
@@ -156,14 +155,14 @@ RunResult run(Dut& d, const std::vector<Prepared>& rays, Pattern pat, Rng& rng, 
   const uint64_t limit = max_cycles ? max_cycles : 20 * (total + 10 * rays.size()) + 1000;
   while ((next < rays.size() || !expect.empty() || !d->idle_o) && d.cycle() - start < limit) {
     // source
-    if (!offering && next < rays.size() && rng() % 100 >= pat.src_idle_pct) {
+    if (!offering && next < rays.size() && !src.hold(dice)) {
       offering = true;
       drive_ray(d, rays[next]);
       forced_left = rays[next].force_slow ? 3 : 0;
     }
     d->ray_valid_i = offering;
     // sink
-    d->vox_ready_i = rng() % 100 >= pat.sink_stall_pct;
+    d->vox_ready_i = !sink.hold(dice);
     // general adder: answers a held request after 1..4 cycles
     d->slow_ack_i = 0;
     d.eval();
@@ -270,41 +269,34 @@ std::vector<Prepared> random_rays(Rng& rng, size_t n, double force_share) {
 class DdaExactMatrix : public ::testing::TestWithParam<Pattern> {};
 
 TEST_P(DdaExactMatrix, RandomRaysMatchModel) {
-  const uint64_t seed = omu::test_seed(0xdda0 + GetParam().src_idle_pct * 100 + GetParam().sink_stall_pct);
-  std::printf("[dda-exact] seed %" PRIu64 " (replay: OMU_SEED=%" PRIu64 ")\n", seed, seed);
+  const uint64_t seed = omu::tb::seed(0xdda0);
   Rng rng(seed);
   Dut d;
   d.reset();
   const auto rays = random_rays(rng, 600, 0.1);
   const RunResult r = run(d, rays, GetParam(), rng);
-  std::printf("[dda-exact] idle %u%% stall %u%%: %" PRIu64 " rays, %" PRIu64 " voxels, %" PRIu64
-              " general adds, %" PRIu64 " cycles, %" PRIu64 " mismatches; %" PRIu64 " tMax steps checked, %" PRIu64
-              " wrong\n",
-              GetParam().src_idle_pct, GetParam().sink_stall_pct, r.rays, r.voxels, r.slow, r.cycles, r.mismatches,
-              r.t_steps, r.t_mismatches);
+  std::printf("[dda-exact] %s: %" PRIu64 " rays, %" PRIu64 " voxels, %" PRIu64 " general adds, %" PRIu64
+              " cycles, %" PRIu64 " mismatches; %" PRIu64 " tMax steps checked, %" PRIu64 " wrong\n",
+              omu::describe(GetParam()).c_str(), r.rays, r.voxels, r.slow, r.cycles, r.mismatches, r.t_steps,
+              r.t_mismatches);
   EXPECT_EQ(r.mismatches, 0u);
   EXPECT_GT(r.slow, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Handshake, DdaExactMatrix,
-                         ::testing::Values(Pattern{0, 0}, Pattern{0, 30}, Pattern{0, 80}, Pattern{30, 0},
-                                           Pattern{30, 30}, Pattern{30, 80}, Pattern{80, 0}, Pattern{80, 30},
-                                           Pattern{80, 80}),
-                         [](const ::testing::TestParamInfo<Pattern>& i) {
-                           return "idle" + std::to_string(i.param.src_idle_pct) + "_stall" +
-                                  std::to_string(i.param.sink_stall_pct);
-                         });
+                         ::testing::ValuesIn(patterns::random_grid({0, 30, 80})),
+                         [](const ::testing::TestParamInfo<Pattern>& i) { return i.param.name; });
 
 // One voxel per cycle: with a source always ready and a sink always ready, a ray of n misses
 // takes n + 1 cycles (the last one emits the hit), with no bubble between rays.
 TEST(DdaExact, OneVoxelPerCycle) {
-  Rng rng(omu::test_seed(0xdda1));
+  Rng rng(omu::tb::seed(0xdda1));
   Dut d;
   d.reset();
   const auto rays = random_rays(rng, 800, 0.0);
   uint64_t want = 0;
   for (const Prepared& r : rays) want += r.expect_keys.size() + 1;
-  const RunResult res = run(d, rays, Pattern{0, 0}, rng);
+  const RunResult res = run(d, rays, patterns::none(), rng);
   std::printf("[dda-exact] %" PRIu64 " rays, %" PRIu64 " voxels in %" PRIu64 " cycles (sum of misses + 1: %" PRIu64
               ")\n", res.rays, res.voxels, res.cycles, want);
   EXPECT_EQ(res.mismatches, 0u);
@@ -315,7 +307,7 @@ TEST(DdaExact, OneVoxelPerCycle) {
 
 // Rays around OctoMap's KeyRay limit: stopped after 99,998 misses, no hit, over_limit_o.
 TEST(DdaExact, KeyRayLimit) {
-  Rng rng(omu::test_seed(0xdda2));
+  Rng rng(omu::tb::seed(0xdda2));
   std::vector<Prepared> rays;
   for (double res : {0.05, 0.2, 0.3}) {
     const ex::Res R = ex::make_res(res);
@@ -331,7 +323,7 @@ TEST(DdaExact, KeyRayLimit) {
   for (const Prepared& r : rays) over += r.over_limit;
   Dut d;
   d.reset();
-  const RunResult res = run(d, rays, Pattern{0, 10}, rng);
+  const RunResult res = run(d, rays, patterns::sink_stall(10), rng);
   std::printf("[dda-exact] %zu rays near the limit (%zu over it): %" PRIu64 " voxels, %" PRIu64 " mismatches\n",
               rays.size(), over, res.voxels, res.mismatches);
   EXPECT_EQ(res.mismatches, 0u);
@@ -341,7 +333,7 @@ TEST(DdaExact, KeyRayLimit) {
 
 // Reset in the middle of a ray: the walker is idle afterwards and the next rays are exact.
 TEST(DdaExact, ResetMidRay) {
-  Rng rng(omu::test_seed(0xdda3));
+  Rng rng(omu::tb::seed(0xdda3));
   Dut d;
   d.reset();
   auto rays = random_rays(rng, 40, 0.0);
@@ -359,15 +351,16 @@ TEST(DdaExact, ResetMidRay) {
   EXPECT_FALSE(d->idle_o);
   d.reset();
   EXPECT_TRUE(d->idle_o);
-  const RunResult res = run(d, rays, Pattern{30, 30}, rng);
+  const RunResult res = run(d, rays, patterns::both_random(30, 30), rng);
   EXPECT_EQ(res.mismatches, 0u);
 }
 
 // The first points of the real scan at 0.15 m (1/res not exact in float32).
 TEST(DdaExact, ScanDatPoints) {
-  const auto scans = omu::ref::load_scan_dat(std::string(OMU_REPO_DATA) + "/scan.dat.bz2");
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const auto scans = omu::ref::load_scan_dat(dat);
   ASSERT_FALSE(scans.empty());
-  Rng rng(omu::test_seed(0xdda4));
+  Rng rng(omu::tb::seed(0xdda4));
   const ex::Res R = ex::make_res(0.15);
   std::vector<Prepared> rays;
   const auto& s = scans[0];
@@ -379,7 +372,7 @@ TEST(DdaExact, ScanDatPoints) {
   }
   Dut d;
   d.reset();
-  const RunResult res = run(d, rays, Pattern{0, 20}, rng);
+  const RunResult res = run(d, rays, patterns::sink_stall(20), rng);
   std::printf("[dda-exact] scan.dat at 0.15 m: %" PRIu64 " rays, %" PRIu64 " voxels, %" PRIu64 " mismatches\n",
               res.rays, res.voxels, res.mismatches);
   EXPECT_EQ(res.mismatches, 0u);

@@ -38,9 +38,10 @@
 #include "omu/model/ray_exact.h"
 #include "omu/model/ray_model.h"
 #include "omu/ref/octomap_ref.h"
-#include "omu/sim/dut.h"  // omu::test_seed
+#include "data.h"
 #include "ray_gen.h"
 #include "ray_gen_exact.h"
+#include "tb.h"
 
 using omu::Key;
 using omu::f32_bits;
@@ -55,11 +56,6 @@ namespace {
 uint64_t env_u64(const char* name, uint64_t fallback) {
   const char* v = std::getenv(name);
   return (v && *v) ? std::strtoull(v, nullptr, 0) : fallback;
-}
-
-bool under_ci() {
-  const char* v = std::getenv("CI");
-  return v && std::string(v) == "true";
 }
 
 // The five resolutions of the issue: 1/res exact in float32 (0.2, 0.1, 0.05) and not (0.15, 0.3).
@@ -98,7 +94,7 @@ bool same(uint64_t a, uint64_t b) { return a == b || (dp::is_nan(a) && dp::is_na
 bool same32(uint32_t a, uint32_t b) { return a == b || (omu::sf::is_nan(a) && omu::sf::is_nan(b)); }
 
 TEST(RayExact, Float64OpsEqualHostFpu) {
-  const uint64_t seed = omu::test_seed(0xe0a1);
+  const uint64_t seed = omu::tb::seed(0xe0a1);
   const uint64_t n = env_u64("OMU_RAY_EXACT_OPS", 1000000);
   Rng r(seed);
   uint64_t bad[9] = {0};
@@ -133,7 +129,7 @@ TEST(RayExact, Float64OpsEqualHostFpu) {
 
 // The walker's integer step against t + delta on the host, one step and chains of steps.
 TEST(RayExact, FastAddEqualsDoubleAdd) {
-  const uint64_t seed = omu::test_seed(0xe0a2);
+  const uint64_t seed = omu::tb::seed(0xe0a2);
   const uint64_t n = 4 * env_u64("OMU_RAY_EXACT_OPS", 1000000);
   Rng r(seed);
   uint64_t bad = 0, realign_bad = 0, ties = 0, carries = 0, steps = 0;
@@ -198,7 +194,7 @@ std::vector<double> sweep_resolutions(uint64_t seed) {
 }
 
 TEST(RayExact, KeysEqualCoordToKeyChecked) {
-  const uint64_t seed = omu::test_seed(0xe0a3);
+  const uint64_t seed = omu::tb::seed(0xe0a3);
   Rng r(seed);
   std::vector<double> all(std::begin(kRes), std::end(kRes));
   for (double s : sweep_resolutions(seed)) all.push_back(s);
@@ -247,7 +243,7 @@ TEST(RayExact, KeysEqualCoordToKeyChecked) {
 // Max range: insertRay's test and new_end
 // ---------------------------------------------------------------------------------------------
 TEST(RayExact, MaxRangeEqualsInsertRay) {
-  const uint64_t seed = omu::test_seed(0xe0a4);
+  const uint64_t seed = omu::tb::seed(0xe0a4);
   Rng r(seed);
   const uint64_t n = env_u64("OMU_RAY_EXACT_OPS", 1000000);
   uint64_t bad = 0, beyond = 0, on_norm = 0, literal_bad = 0;
@@ -580,10 +576,10 @@ class RayExactRes : public ::testing::TestWithParam<double> {};
 
 TEST_P(RayExactRes, EveryCategoryEqualsComputeRayKeys) {
   const double res = GetParam();
-  const uint64_t seed = omu::test_seed(0xe0b0) + uint64_t(res * 1000);
+  const uint64_t seed = omu::tb::seed(0xe0b0) + uint64_t(res * 1000);
   const uint64_t rays = env_u64("OMU_RAY_EXACT_RAYS", 150000);
   std::printf("[exact] seed %" PRIu64 " (replay: OMU_SEED=%" PRIu64 "), %" PRIu64 " rays at %.4g m\n", seed,
-              omu::test_seed(0xe0b0), rays, res);
+              omu::tb::seed(0xe0b0), rays, res);
   print_header();
   const Row all = run_categories(res, rays, seed, true);
   expect_equal(all);
@@ -595,7 +591,7 @@ INSTANTIATE_TEST_SUITE_P(Res, RayExactRes, ::testing::ValuesIn(kRes),
                          });
 
 TEST(RayExact, ResolutionSweep) {
-  const uint64_t seed = omu::test_seed(0xe0c0);
+  const uint64_t seed = omu::tb::seed(0xe0c0);
   const uint64_t rays = env_u64("OMU_RAY_EXACT_SWEEP", 1500);
   std::printf("[exact] seed %" PRIu64 ", %" PRIu64 " rays at each of 116 resolutions (0.01..1.00 m by 0.01 and 16 "
               "random)\n", seed, rays);
@@ -625,7 +621,7 @@ TEST(RayExact, ResolutionSweep) {
 // the largest float <= res/2), so no ray at these resolutions takes it (docs/ray_exact.md).
 // Here the first 1, 2, 7 or all steps of every axis are forced onto it.
 TEST(RayExact, ForcedSlowStepsEqualComputeRayKeys) {
-  const uint64_t seed = omu::test_seed(0xe0d0);
+  const uint64_t seed = omu::tb::seed(0xe0d0);
   print_header();
   for (unsigned force : {1u, 2u, 7u, 1000000u}) {
     for (double res : {0.08, 0.15, 0.2}) {
@@ -667,21 +663,6 @@ TEST(RayExact, ZeroLengthRayStopsAtTheLimit) {
 // ---------------------------------------------------------------------------------------------
 // Real data sets: every ray, five resolutions
 // ---------------------------------------------------------------------------------------------
-std::string shared_data(const char* rel) {
-  const char* d = std::getenv("OMU_DATA");
-  if (!d || !*d) return {};
-  const std::string p = std::string(d) + "/" + rel;
-  return std::filesystem::exists(p) ? p : std::string{};
-}
-
-#define OMU_NEED_FILE(var, path_expr, what)                                                   \
-  const std::string var = (path_expr);                                                       \
-  if (var.empty() || !std::filesystem::exists(var)) {                                        \
-    if (under_ci()) FAIL() << what << " missing (OMU_DATA=" << (std::getenv("OMU_DATA") ? std::getenv("OMU_DATA") : "") \
-                           << "), and CI=true";                                              \
-    GTEST_SKIP() << what << " missing: set OMU_DATA to the shared data directory";          \
-  }
-
 // Walker cycles with a set-up engine that prepares one ray every `ii` cycles (one prepared-ray
 // slot): setup(k+1) runs while ray k waits or walks. Cycles per voxel update.
 double cycles_per_update(const std::vector<uint32_t>& walk, uint64_t updates, unsigned ii) {
@@ -733,27 +714,26 @@ void run_dataset(const std::string& label, const std::vector<omu::ref::Scan>& sc
 }
 
 TEST(RayExact, ScanDatEveryRay) {
-  OMU_NEED_FILE(f, std::string(OMU_REPO_DATA) + "/scan.dat.bz2", "data/scan.dat.bz2");
+  OMU_REQUIRE_DATA(f, omu::tb::DataSet::kRepo, "scan.dat.bz2");
   const auto scans = omu::ref::load_scan_dat(f);
   run_dataset("scan.dat", scans, -1.0);
   run_dataset("scan.dat", scans, 10.0);
 }
 
 TEST(RayExact, SphericalScanEveryRay) {
-  OMU_NEED_FILE(f, shared_data("octomap/spherical_scan.graph"), "octomap/spherical_scan.graph");
+  OMU_REQUIRE_DATA(f, omu::tb::DataSet::kShared, "octomap/spherical_scan.graph");
   run_dataset("spherical_scan", omu::ref::load_graph(f), -1.0);
 }
 
 TEST(RayExact, Scans3dtkEveryRay) {
-  OMU_NEED_FILE(f, shared_data("3dtk_dat/3dtk_dat_3scans_registered.graph"), "3dtk_dat/3dtk_dat_3scans_registered.graph");
+  OMU_REQUIRE_DATA(f, omu::tb::DataSet::kShared, "3dtk_dat/3dtk_dat_3scans_registered.graph");
   const auto scans = omu::ref::load_graph(f);
   run_dataset("3dtk", scans, 30.0);
   run_dataset("3dtk", scans, -1.0);
 }
 
 TEST(RayExact, Scans7ScenesEveryRay) {
-  OMU_NEED_FILE(f, shared_data("7scenes_tsdf_fusion/7scenes_10frames_sub4.graph"),
-                "7scenes_tsdf_fusion/7scenes_10frames_sub4.graph");
+  OMU_REQUIRE_DATA(f, omu::tb::DataSet::kShared, "7scenes_tsdf_fusion/7scenes_10frames_sub4.graph");
   const auto scans = omu::ref::load_graph(f);
   run_dataset("7scenes", scans, -1.0);
   run_dataset("7scenes", scans, 2.5);

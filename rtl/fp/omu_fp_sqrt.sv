@@ -1,58 +1,48 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// omu_ray_fsqrt: IEEE-754 binary32 square root, round to nearest even, sequential:
+// omu_fp_sqrt: IEEE-754 binary32 square root, round to nearest even, sequential:
 // digit-by-digit integer square root of the (normalized, exponent-even) mantissa shifted up
-// by 28 bits, one result bit per cycle (27 bits), then one rounding step (omu_ray_fround)
+// by 28 bits, one result bit per cycle (27 bits), then one rounding step (omu_fp_round)
 // with the remainder as sticky bit. As sf::sqrt in the C++ model. Equal to OctoMap's
 // (float)sqrt((double)x): double rounding is innocuous for sqrt (53 >= 2 * 24 + 2).
-// Special values: NaN and negative non-zero -> 0x7fc00000, +-0 -> +-0, +Inf -> +Inf.
+// Special values: NaN and negative non-zero -> omu_fp_pkg::QNaN, +-0 -> +-0, +Inf -> +Inf.
 //
 // Handshake: start_i (one cycle, while !busy_o) loads a_i; busy_o stays high until the result
 // is in y_o, which then holds until the next start_i: 28 cycles (27 root bits, 1 rounding
 // step) for positive finite operands; special values are ready after the start_i edge.
+// clr_i returns the unit to its reset state (busy_o low, y_o 0) at the next edge, a start_i
+// in the same cycle included.
 `include "omu_assert.svh"
 
-module omu_ray_fsqrt (
+module omu_fp_sqrt (
   input  logic        clk_i,
   input  logic        rst_ni,
+  input  logic        clr_i,     // synchronous clear: abandons an operation in progress
   input  logic        start_i,
   input  logic [31:0] a_i,
   output logic        busy_o,
   output logic [31:0] y_o
 );
 
-  localparam logic [31:0] QNaN = 32'h7fc00000;
   localparam int unsigned RootBits = 27;
 
-  logic        a_nan, a_inf, a_zero;
-  logic [4:0]  lz;
-  logic [23:0] m;
-  logic signed [11:0] q;
-  logic [24:0] m_even;       // mantissa with the exponent made even
+  logic               a_nan, a_inf, a_zero;
+  omu_fp_pkg::norm_t  na;
+  logic [24:0]        m_even;       // significand with the exponent made even
   logic signed [11:0] q_even;
 
   always_comb begin
-    a_nan  = (a_i[30:23] == 8'hff) && (a_i[22:0] != '0);
-    a_inf  = (a_i[30:0] == 31'h7f800000);
-    a_zero = (a_i[30:0] == '0);
-    lz = '0;
-    for (int k = 0; k < 23; k++) begin
-      if (a_i[k]) lz = 5'(22 - k);
-    end
-    if (a_i[30:23] != '0) begin
-      m = {1'b1, a_i[22:0]};
-      q = $signed({4'b0, a_i[30:23]}) - 12'sd150;
+    a_nan  = omu_fp_pkg::is_nan(a_i);
+    a_inf  = omu_fp_pkg::is_inf(a_i);
+    a_zero = omu_fp_pkg::is_zero(a_i);
+    na     = omu_fp_pkg::normalize(a_i);
+    if (na.q[0]) begin
+      m_even = {na.sig, 1'b0};
+      q_even = na.q - 12'sd1;
     end else begin
-      m = {a_i[22:0], 1'b0} << lz;
-      q = -12'sd150 - $signed({7'b0, lz});
-    end
-    if (q[0]) begin
-      m_even = {m, 1'b0};
-      q_even = q - 12'sd1;
-    end else begin
-      m_even = {1'b0, m};
-      q_even = q;
+      m_even = {1'b0, na.sig};
+      q_even = na.q;
     end
   end
 
@@ -69,7 +59,7 @@ module omu_ray_fsqrt (
   assign rem_sh = {rem_q, x_q[53:52]};
   assign trial  = {3'b0, root_q, 2'b01};
 
-  omu_ray_fround u_round (
+  omu_fp_round u_round (
     .sign_i (1'b0),
     .q_i    (qexp_q),
     .w_i    ({36'b0, root_q, rem_q != '0}),
@@ -86,7 +76,7 @@ module omu_ray_fsqrt (
     y_d    = y_q;
     if (start_i) begin
       if (a_nan || (a_i[31] && !a_zero)) begin
-        y_d = QNaN;
+        y_d = omu_fp_pkg::QNaN;
       end else if (a_zero || a_inf) begin
         y_d = a_i;
       end else begin
@@ -122,6 +112,10 @@ module omu_ray_fsqrt (
       busy_q <= 1'b0;
       cnt_q  <= '0;
       y_q    <= '0;
+    end else if (clr_i) begin
+      busy_q <= 1'b0;
+      cnt_q  <= '0;
+      y_q    <= '0;
     end else begin
       busy_q <= busy_d;
       cnt_q  <= cnt_d;
@@ -141,4 +135,4 @@ module omu_ray_fsqrt (
 
   `OMU_ASSERT(NoStartWhileBusy_A, !(start_i && busy_q))
 
-endmodule : omu_ray_fsqrt
+endmodule : omu_fp_sqrt
