@@ -53,14 +53,16 @@ endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/omu.f)
 
 # omu_verilate(<target> TOP <module> [PREFIX <Vname>] [PARAMS <Name>=<Value>...]
-#              [ARGS <verilator args>...])
+#              [ARGS <verilator args>...] [RTL <extra .sv files>...])
 # Verilates <module> from the file list into <target>, with assertions and FST tracing
 # (--trace-structs: the fields of node words and keys are separate signals in GTKWave).
 # Each PARAMS entry is written once for both sides: -G<Name>=<Value> for Verilator, the
 # definition OMU_PARAM_<NAME>=<Value> (name upper-cased) for the target's C++ sources, and the
 # target property OMU_PARAM_<NAME> for other targets that need the value.
+# RTL: .sv files outside rtl/omu.f, read after it (they may use its packages); ARGS come
+# before the sources on Verilator's command line (configuration files, options).
 function(omu_verilate target)
-  cmake_parse_arguments(OV "" "TOP;PREFIX" "PARAMS;ARGS" ${ARGN})
+  cmake_parse_arguments(OV "" "TOP;PREFIX" "PARAMS;ARGS;RTL" ${ARGN})
   if(NOT OV_PREFIX)
     set(OV_PREFIX V${OV_TOP})
   endif()
@@ -79,7 +81,7 @@ function(omu_verilate target)
   verilate(${target}
     TOP_MODULE ${OV_TOP}
     PREFIX ${OV_PREFIX}
-    SOURCES ${CMAKE_SOURCE_DIR}/lint/omu.vlt ${OMU_RTL_SOURCES}
+    SOURCES ${CMAKE_SOURCE_DIR}/lint/omu.vlt ${OMU_RTL_SOURCES} ${OV_RTL}
     INCLUDE_DIRS ${OMU_RTL_INCDIRS}
     TRACE_FST
     THREADS ${VL_THREADS}
@@ -99,15 +101,15 @@ enable_testing()
 include(GoogleTest)
 
 # omu_add_tb(<name> TOP <module> SOURCES <cpp...> [PARAMS <Name>=<Value>...]
-#            [ARGS <verilator args>] [LIBS <libs>] [TIMEOUT <s>])
+#            [ARGS <verilator args>] [RTL <extra .sv files>] [LIBS <libs>] [TIMEOUT <s>])
 # One verilated model per test executable (each carries its own Verilator runtime); omu_tb
 # (verif/common) gives main() and the shared testbench helpers. PARAMS: as omu_verilate (the
 # testbench reads OMU_PARAM_<NAME>).
 function(omu_add_tb name)
-  cmake_parse_arguments(TB "" "TOP;TIMEOUT" "SOURCES;PARAMS;ARGS;LIBS" ${ARGN})
+  cmake_parse_arguments(TB "" "TOP;TIMEOUT" "SOURCES;PARAMS;ARGS;RTL;LIBS" ${ARGN})
   add_executable(${name} ${TB_SOURCES})
   target_link_libraries(${name} PRIVATE omu_tb ${TB_LIBS})
-  omu_verilate(${name} TOP ${TB_TOP} PREFIX V${TB_TOP} PARAMS ${TB_PARAMS} ARGS ${TB_ARGS})
+  omu_verilate(${name} TOP ${TB_TOP} PREFIX V${TB_TOP} PARAMS ${TB_PARAMS} ARGS ${TB_ARGS} RTL ${TB_RTL})
   if(NOT TB_TIMEOUT)
     set(TB_TIMEOUT 600)
   endif()

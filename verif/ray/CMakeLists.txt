@@ -42,7 +42,8 @@ target_include_directories(test_ray_caster_f16 PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 # so its file is added to this testbench's Verilator run.
 omu_add_tb(test_ray_dda_exact TOP omu_ray_dda_exact
   SOURCES test_ray_dda_exact.cpp
-  ARGS ${CMAKE_SOURCE_DIR}/rtl/ray/omu_ray_dda_exact.sv ${CMAKE_CURRENT_SOURCE_DIR}/test_ray_dda_exact.vlt
+  ARGS ${CMAKE_CURRENT_SOURCE_DIR}/test_ray_dda_exact.vlt
+  RTL ${CMAKE_SOURCE_DIR}/rtl/ray/omu_ray_dda_exact.sv
   LIBS omu_model omu_ref TIMEOUT 300)
 target_include_directories(test_ray_dda_exact PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
