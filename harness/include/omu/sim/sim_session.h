@@ -72,10 +72,9 @@ class SimSession {
   }
 
   // Moves the sensor origin once the previous points are done (the ray caster samples it):
-  // waits for STATUS.busy to fall, so it works inside an open scan too (STATUS.idle stays 0
-  // until CTRL.end_scan).
+  // Driver::wait_idle() waits for STATUS.busy to fall, so this works inside an open scan too.
   void set_origin(float x, float y, float z) {
-    wait_not_busy();
+    drv_->wait_idle();
     drv_->set_origin(x, y, z);
     mirror_.set_origin(x, y, z);
   }
@@ -142,16 +141,6 @@ class SimSession {
   static constexpr unsigned kAddrBits = 12;  // omu_top's s_axil_*addr width (4 KiB)
 
  private:
-  void wait_not_busy(uint64_t max_polls = 100000000) {
-    for (uint64_t i = 0; i < max_polls; ++i) {
-      const uint32_t s = bus_.read32(regs::kStatus);
-      if (bus_.last_resp() != AxiResp::kOkay)
-        throw DriverError(std::string("read of STATUS answered ") + omu::to_string(bus_.last_resp()));
-      if (!(s & regs::kStatusBusyMask)) return;
-    }
-    throw DriverError("accelerator stayed busy (STATUS.busy)");
-  }
-
   void ctrl(uint32_t mask, const char* what) {
     bus_.write32(regs::kCtrl, mask);
     if (bus_.last_resp() != AxiResp::kOkay)
