@@ -591,7 +591,7 @@ void arm_trace(Session& sess, const std::string& path, omu::SimReport& r) {
 // own ray casting for the informational comparison. False: a file could not be written
 // (printed; exit status 2).
 bool export_map(const Options& o, const omu::MapConfig& cfg, const Workload& w, Drive& d, omu::Driver& drv,
-                omu::SimReport& r, Progress& progress) {
+                const omu::Mirror& mirror, omu::SimReport& r, Progress& progress) {
   std::vector<omu::Leaf> leaves;
   if (d.last_check && d.last_check->walked) {
     leaves = std::move(d.last_check->hw_leaves_list);
@@ -601,6 +601,32 @@ bool export_map(const Options& o, const omu::MapConfig& cfg, const Workload& w, 
     const omu::TreeStats st = drv.walk_map([&](const omu::Leaf& l) { leaves.push_back(l); });
     r.nodes = st.nodes;
     r.leaves = st.leaves;
+  }
+  if (mirror.has_insert_ray_tree() && !d.stopped) {
+    progress.message("comparing with OctoMap's own insertRay per point");
+    const omu::InsertRayCheck ic = omu::check_insert_ray(mirror, leaves, r.nodes);
+    r.ir_done = ic.done;
+    r.ir_not_done = ic.not_done_reason;
+    r.ir_ok = ic.ok();
+    r.ir_rays_compared = ic.rays.compared;
+    r.ir_differing_rays = ic.rays.differing;
+    r.ir_order_ties = ic.rays.order_ties;
+    r.ir_guard_ties = ic.rays.guard_ties;
+    r.ir_exact_ties = ic.rays.exact_ties;
+    r.ir_unexplained_rays = ic.rays.unexplained;
+    r.ir_too_long = ic.rays.too_long;
+    r.ir_differing_keys = ic.differing_keys;
+    r.ir_differing_rate = ic.differing_rate();
+    r.ir_cap = ic.max_rate;
+    r.ir_differences = ic.differences;
+    r.ir_explained = ic.explained_differences;
+    r.ir_unexplained = ic.unexplained_differences;
+    r.ir_nodes = ic.ref_nodes;
+    r.ir_leaves = ic.ref_leaves;
+    for (const omu::DifferingRay& dr : ic.rays.listed) r.ir_rays.push_back(omu::to_string(dr));
+    r.ir_notes = ic.notes;
+  } else if (o.check != "none") {
+    r.ir_not_done = w.scans.empty() ? "no rays (--updates)" : "the run was stopped early";
   }
   const auto hw_tree = omu::leaves_to_octree(leaves, o.res, cfg.params);
   try {
@@ -669,6 +695,11 @@ void fill_figures(const Options& o, const Workload& w, const omu::HwCounters& ac
 void decide_result(omu::SimReport& r) {
   std::vector<std::string> fails;
   if (r.mismatches) fails.push_back(fmt::format("{} mismatches against OctoMap", r.mismatches));
+  if (r.ir_done && !r.ir_ok)
+    fails.push_back(fmt::format("OctoMap's own insertRay: {} unexplained rays, {} unexplained map differences, {} "
+                                "differing rays ({:.4f} %, cap {:.2f} %)",
+                                r.ir_unexplained_rays, r.ir_unexplained, r.ir_differing_rays,
+                                100.0 * r.ir_differing_rate, 100.0 * r.ir_cap));
   if (r.refused)
     fails.push_back(fmt::format("{} updates refused: a PE memory is full (PE_ROWS_HWM reached {} rows); rebuild with "
                                 "more rows: cmake -DOMU_SIM_ROWS=<N>",
@@ -730,6 +761,8 @@ int run(const Options& o) {
   omu::events::clear();
   Session sess(kBuiltRows, cfg, {}, 1, "omu-sim");
   omu::Driver& drv = sess.drv();
+  // The end-to-end comparison with OctoMap's own insertRay (check_insert_ray) for point input.
+  if (o.check != "none" && !w.scans.empty()) sess.mirror().keep_insert_ray_tree();
   if (!o.trace.empty()) arm_trace(sess, o.trace, r);
   r.rows = drv.info().rows;
   if (r.rows != kBuiltRows)
@@ -743,7 +776,7 @@ int run(const Options& o) {
     r.trace_last = std::min<uint64_t>(r.trace_last, sess.dut().cycle());
   }
   const omu::HwCounters fin = drv.counters();
-  if (!export_map(o, cfg, w, d, drv, r, progress)) return kExitUsage;
+  if (!export_map(o, cfg, w, d, drv, sess.mirror(), r, progress)) return kExitUsage;
 
   fill_figures(o, w, d.acc, fin, r);
   r.hw_errors = drv.errors().to_string();

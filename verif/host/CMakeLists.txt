@@ -43,3 +43,7 @@ endif()
 omu_add_host_test(test_replay SOURCES test_replay.cpp TIMEOUT 300)
 add_dependencies(test_replay test_top)
 target_compile_definitions(test_replay PRIVATE OMU_TEST_TOP_BIN="$<TARGET_FILE:test_top>")
+
+# omu::check_insert_ray on the bit-exact model's map (scan.dat, every point): the end-to-end
+# comparison with OctoMap's own insertRay that omu-sim and the system tests run on the RTL's map.
+omu_add_host_test(test_insert_ray_check SOURCES test_insert_ray_check.cpp LIBS omu_check TIMEOUT 300)

@@ -288,6 +288,7 @@ TEST(OmuSim, UpdatesEndToEndWithExportAndJson) {
   ASSERT_TRUE(j.contains("per_scan") && j["per_scan"].is_array() && j["per_scan"].size() == 1);
   EXPECT_EQ(j["per_scan"][0].value("voxel_updates", 0u), ups.size());
   EXPECT_TRUE(j.contains("octomap_own_raycast") && j["octomap_own_raycast"].is_null());  // no points: not run
+  EXPECT_TRUE(j.contains("octomap_insert_ray") && j["octomap_insert_ray"].is_null());    // no rays: not run
   EXPECT_EQ(j.value("voxel_updates", 0u), ups.size());
   EXPECT_EQ(j.value("direct_updates", 0u), ups.size());
   EXPECT_EQ(j.value("mismatches", -1), 0);
@@ -341,6 +342,20 @@ TEST(OmuSim, PointCloudWithNanPoints) {
   EXPECT_EQ(j.value("mismatches", -1), 0);
   EXPECT_EQ(j.value("max_range", 0.0), 2.4);
   EXPECT_TRUE(j.contains("octomap_own_raycast") && j["octomap_own_raycast"].is_object());
+  // OctoMap's own insertRay per point: part of the check; the NaN points are rejected by both.
+  ASSERT_TRUE(j.contains("octomap_insert_ray") && j["octomap_insert_ray"].is_object()) << j.dump(2);
+  const nlohmann::json& ir = j["octomap_insert_ray"];
+  EXPECT_TRUE(ir.value("ok", false)) << ir.dump(2);
+  EXPECT_EQ(ir.value("rays_compared", 0), 235);
+  EXPECT_EQ(ir.value("unexplained_rays", -1), 0);
+  EXPECT_EQ(ir.value("unexplained_differences", -1), 0);
+  EXPECT_EQ(ir.value("nodes", 0), j.value("nodes", -1)) << "no near-tie ray in this scan: the same tree";
+  for (const char* k : {"rays_compared", "differing_rays", "order_near_ties", "guard_near_ties", "exact_ties",
+                        "unexplained_rays", "too_long_rays", "differing_keys", "map_differences",
+                        "explained_differences", "unexplained_differences", "nodes", "leaves"})
+    EXPECT_TRUE(ir.contains(k) && ir[k].is_number_integer()) << k;
+  EXPECT_TRUE(ir["differing_rays_listed"].is_array() && ir["notes"].is_array());
+  EXPECT_NE(r.out.find("vs insertRay     MATCH"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("point_nan"), std::string::npos) << r.out;  // ERR flags in the report
   EXPECT_NE(r.out.find("vs OctoMap's own ray casting"), std::string::npos);
   // Not a terminal: plain progress lines on stderr.

@@ -127,6 +127,8 @@ class RayDriver {
   }
 
   uint64_t voxels() const { return got_.size(); }
+  const std::vector<RayVoxel>& rtl_voxels() const { return got_; }  // in output order
+  const std::vector<RayResult>& rtl_results() const { return got_results_; }  // one per point
   uint64_t busy_cycles() const { return busy_cycles_; }
   const RayCounters& model_counters() const { return model_.counters(); }
   Dut<V>& dut() { return dut_; }

@@ -157,6 +157,64 @@ TEST_F(RayCasterTest, DirectedCases) {
   EXPECT_EQ(drv.model_counters().truncated, 4u);
 }
 
+// RES_SCALE outside the range the driver writes (1/res, exact, > 0), as a register write can
+// set it: the ray caster does what the arithmetic says, bit-exact with the model, and nothing
+// hangs. NaN or +-Inf: every point is a key-range reject (the scaled coordinate is not finite).
+// 0: every coordinate scales to 0, every point is a zero-length ray with its hit at key
+// (32768, 32768, 32768). Negative: the map is mirrored through the origin (key floor(-c|s|)).
+// A subnormal scale: keys 32768 or 32767 (floor of a tiny product). Huge: out of range unless the
+// coordinate is 0.
+TEST_F(RayCasterTest, OddResScales) {
+  Driver drv(dut, patterns::none(), 1, kFracW, kTie);
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  const float o[3] = {0.25f, -0.5f, 1.0f};
+  const float pts[][3] = {{1, 2, 3}, {-4, 0.5f, 2}, {0.25f, -0.5f, 1.0f}};
+  const float scales[] = {nan, inf, -inf, 0.0f, -0.0f, -5.0f, 1e-40f, -1e-40f, 1e30f};
+  for (const float sc : scales)
+    for (const auto& p : pts) drv.push(make_cfg(sc, o, 0), make_pt(p));
+  ASSERT_TRUE(drv.run()) << "timeout";
+  drv.expect_equal("odd scales");
+  const auto& res = drv.rtl_results();
+  ASSERT_EQ(res.size(), 27u);
+  for (size_t i = 0; i < 9; ++i) EXPECT_EQ(res[i], omu::RayResult::kRejectRange) << "NaN/Inf scale, point " << i;
+  // Scales 0 and -0: 6 zero-length rays, each one hit at the centre key.
+  const auto& v = drv.rtl_voxels();
+  for (size_t i = 9; i < 15; ++i) EXPECT_EQ(res[i], omu::RayResult::kCast);
+  ASSERT_GE(v.size(), 6u);
+  for (size_t i = 0; i < 6; ++i) {
+    EXPECT_TRUE(v[i].hit);
+    EXPECT_EQ(v[i].key, (omu::Key{32768, 32768, 32768}));
+  }
+  // Scale -5: the first point (1, 2, 3) ends at floor(-5, -10, -15) + 32768.
+  EXPECT_EQ(res[15], omu::RayResult::kCast);
+  size_t i = 6;
+  while (i < v.size() && !v[i].hit) ++i;
+  ASSERT_LT(i, v.size());
+  EXPECT_EQ(v[i].key, (omu::Key{32763, 32758, 32753}));
+  EXPECT_EQ(res[26], omu::RayResult::kRejectRange) << "1e30: the origin's 0.25 m scales out of range";
+}
+
+// The longest ray there is: key (0,0,0) to key (65535,65535,65535) at 0.2 m, 196,605 free voxels
+// and the hit. OctoMap refuses it (its KeyRay holds 100,000 keys; computeRayKeys would write
+// past it); the accelerator casts it whole, bit-exact with the model, one voxel per cycle.
+TEST_F(RayCasterTest, LongestRayCornerToCorner) {
+  Driver drv(dut, patterns::none(), 1, kFracW, kTie);
+  const float o[3] = {-6553.5f, -6553.5f, -6553.5f};  // x 5 = -32767.5: key 0
+  const float p[3] = {6553.5f, 6553.45f, 6553.55f};  // keys 65535 (32767.5, 32767.25, 32767.75)
+  drv.push(make_cfg(5.0f, o, 0), make_pt(p));
+  ASSERT_TRUE(drv.run()) << "timeout";
+  drv.expect_equal("corner to corner");
+  const auto& v = drv.rtl_voxels();
+  ASSERT_EQ(v.size(), 3u * 65535u + 1u);
+  EXPECT_EQ(v.front().key, (omu::Key{0, 0, 0}));
+  EXPECT_TRUE(v.back().hit);
+  EXPECT_EQ(v.back().key, (omu::Key{65535, 65535, 65535}));
+  octomap::KeyRay kr;
+  EXPECT_GT(v.size(), kr.sizeMax()) << "longer than OctoMap's KeyRay";
+  std::printf("[ray] corner to corner: %zu voxels in %llu busy cycles (OctoMap's KeyRay: %zu keys)\n", v.size(),
+              (unsigned long long)drv.busy_cycles(), kr.sizeMax());
+}
+
 TEST_F(RayCasterTest, ResetInTheMiddleOfARay) {
   const uint64_t seed = omu::tb::seed(77);
   {

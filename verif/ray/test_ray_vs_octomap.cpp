@@ -32,7 +32,7 @@
 
 #include "omu/ref/octomap_ref.h"
 #include "omu/model/ray_model.h"
-#include "ray_compare.h"
+#include "omu/check/ray_compare.h"
 #include "ray_gen.h"
 #include "tb.h"
 
@@ -46,6 +46,7 @@ using omu::RayVoxel;
 using omu::f32_bits;
 using omu::f32_from_bits;
 namespace rt = omu::raytest;
+namespace rc = omu::raycmp;
 using rt::Cat;
 using rt::CatSpec;
 using rt::kCats;
@@ -166,76 +167,62 @@ class Comparer {
     const octomap::point3d origin(o[0], o[1], o[2]), point(p[0], p[1], p[2]);
     // OctoMap: max range > 0 is a limit (the model treats NaN, <= 0 and +Inf as none; +Inf
     // behaves the same in OctoMap, NaN is not generated here).
-    rt::octomap_cast(tree_, origin, point, max_range_ > 0 ? double(max_range_) : -1.0, keyray_, &ref_);
-    if (ref_.too_long) {
-      ++st.too_long;
-      return;
-    }
-    const bool model_rej = res != RayResult::kCast;
-    if (model_rej != ref_.rejected) {
-      ++st.reject_mismatch;
-      note(st, max_examples + 5, "reject mismatch", o, p);
-      return;
-    }
-    if (model_rej) {
-      ++st.rejected;
-      return;
+    rc::octomap_cast(tree_, origin, point, max_range_ > 0 ? double(max_range_) : -1.0, keyray_, &ref_);
+    const rc::RayComparison c = rc::compare_ray(res, info, out_, ref_, o, scale_, model_.frac_w(), &free_);
+    switch (c.outcome) {
+      case rc::RayOutcome::kTooLong: ++st.too_long; return;
+      case rc::RayOutcome::kRejectMismatch:
+        ++st.reject_mismatch;
+        note(st, max_examples + 5, "reject mismatch", o, p);
+        return;
+      case rc::RayOutcome::kRejected: ++st.rejected; return;
+      default: break;
     }
     ++st.compared;
     if (info.truncated) ++st.truncated;
-    if (info.truncated != ref_.truncated) {
-      ++st.trunc_mismatch;
-      note(st, max_examples + 5, "truncation mismatch", o, p);
-      return;
-    }
-    if (!(info.end_key == ref_.end_key) || (info.truncated && (info.end[0] != f32_bits(ref_.end.x()) ||
-                                                               info.end[1] != f32_bits(ref_.end.y()) ||
-                                                               info.end[2] != f32_bits(ref_.end.z())))) {
-      ++st.end_mismatch;
-      note(st, max_examples + 5, "end-key / new_end mismatch", o, p);
-      return;
-    }
-    free_.clear();
-    bool model_hit = false;
-    for (const RayVoxel& v : out_) {
-      if (v.hit) model_hit = true;
-      else free_.push_back(v.key);
-    }
-    if (model_hit != ref_.hit || (model_hit && !(out_.back().key == ref_.end_key))) {
-      ++st.hit_mismatch;
-      note(st, max_examples + 5, "hit mismatch", o, p);
-      return;
+    switch (c.outcome) {
+      case rc::RayOutcome::kTruncMismatch:
+        ++st.trunc_mismatch;
+        note(st, max_examples + 5, "truncation mismatch", o, p);
+        return;
+      case rc::RayOutcome::kEndMismatch:
+        ++st.end_mismatch;
+        note(st, max_examples + 5, "end-key / new_end mismatch", o, p);
+        return;
+      case rc::RayOutcome::kHitMismatch:
+        ++st.hit_mismatch;
+        note(st, max_examples + 5, "hit mismatch", o, p);
+        return;
+      default: break;
     }
     st.keys_model += free_.size();
     st.keys_octomap += ref_.keys.size();
-    if (free_ == ref_.keys) {
+    if (c.outcome == rc::RayOutcome::kIdentical) {
       ++st.identical;
       return;
     }
-    const float e[3] = {f32_from_bits(info.end[0]), f32_from_bits(info.end[1]), f32_from_bits(info.end[2])};
-    const rt::Segment seg = rt::make_segment(o, e, scale_);
-    const rt::Diff d = rt::classify(seg, model_.frac_w(), free_, ref_.keys, ref_.end_key);
+    const rc::Diff& d = c.diff;
     st.only_model += d.only_model;
     st.only_octomap += d.only_octomap;
     if (d.exact_tie) ++st.exact_ties;
     switch (d.kind) {
-      case rt::DiffKind::kOrder: ++st.order; break;
-      case rt::DiffKind::kGuard: ++st.guard; break;
+      case rc::DiffKind::kOrder: ++st.order; break;
+      case rc::DiffKind::kGuard: ++st.guard; break;
       default: ++st.unexplained; break;
     }
-    if (d.kind != rt::DiffKind::kUnexplained) st.max_gap_over_tol = std::max(st.max_gap_over_tol, d.gap / d.tol);
-    const bool show = st.examples.size() < max_examples || (d.kind == rt::DiffKind::kUnexplained && st.examples.size() < max_examples + 5);
+    if (d.kind != rc::DiffKind::kUnexplained) st.max_gap_over_tol = std::max(st.max_gap_over_tol, d.gap / d.tol);
+    const bool show = st.examples.size() < max_examples || (d.kind == rc::DiffKind::kUnexplained && st.examples.size() < max_examples + 5);
     if (show) {
       char buf[512];
       std::snprintf(buf, sizeof buf,
                     "%s at key #%zu, gap %.3g voxel (tol %.3g)%s: o=(%.9g,%.9g,%.9g) p=(%.9g,%.9g,%.9g) "
                     "len %.2f vox",
-                    rt::to_string(d.kind), d.index, d.gap, d.tol, d.exact_tie ? " [exact tie]" : "", o[0], o[1],
-                    o[2], p[0], p[1], p[2], seg.length);
+                    rc::to_string(d.kind), d.index, d.gap, d.tol, d.exact_tie ? " [exact tie]" : "", o[0], o[1],
+                    o[2], p[0], p[1], p[2], c.length);
       std::string s = buf;
       const size_t from = d.index > 1 ? d.index - 2 : 0;
-      s += "\n[ray]       model:   " + rt::keys_to_string(free_, from, 6);
-      s += "\n[ray]       octomap: " + rt::keys_to_string(ref_.keys, from, 6);
+      s += "\n[ray]       model:   " + rc::keys_to_string(free_, from, 6);
+      s += "\n[ray]       octomap: " + rc::keys_to_string(ref_.keys, from, 6);
       st.examples.push_back(s);
     }
   }
@@ -258,7 +245,7 @@ class Comparer {
   RayConfig cfg_;
   std::vector<RayVoxel> out_;
   std::vector<Key> free_;
-  rt::RefRay ref_;
+  rc::RefRay ref_;
 };
 
 // Hard checks (every configuration) and the documented rate bound (default model only).

@@ -53,10 +53,12 @@ TEST(Top, IdentityAndParameters) {
   EXPECT_EQ(h.drv().errors().raw, 0u);
 }
 
-// The main system test: OctoMap's scan.dat (embedded), the first points through everything.
+// The main system test: OctoMap's scan.dat (embedded), the first points through everything,
+// against the model, OctoMap fed the model's keys, and OctoMap's own insertRay per point.
 TEST(Top, RealScanMatchesModelAndOctomap) {
   OMU_REQUIRE_DATA(dat, DataSet::kRepo, "scan.dat.bz2");
   TopHarness h(kRows);
+  h.mirror().keep_insert_ray_tree();  // and OctoMap's own insertRay, point by point
   const auto s = load_first_scan(dat, 10000);
   const uint64_t c0 = h.drv().counters().cycles;
   h.scan(s);
@@ -81,6 +83,7 @@ TEST(Top, RealScanMatchesModelAndOctomap) {
 TEST(Top, Real7ScenesGraphFrame) {
   OMU_REQUIRE_DATA(graph, DataSet::kShared, "7scenes_tsdf_fusion/7scenes_10frames_sub4.graph");
   omu::tb::TopHarness h(kRows, {}, omu::tb::seed(), 0.05);
+  h.mirror().keep_insert_ray_tree();
   const auto s = load_first_scan(graph);
   const uint64_t c0 = h.drv().counters().cycles;
   h.scan(s);
@@ -104,6 +107,7 @@ TEST(Top, Real7ScenesGraphFrame) {
 TEST(Top, SphericalGraphFullScan) {
   OMU_REQUIRE_DATA(graph, DataSet::kShared, "octomap/spherical_scan.graph");
   TopHarness h(kRows);
+  h.mirror().keep_insert_ray_tree();
   h.scan(load_first_scan(graph));
   h.expect_counters_equal();
   h.expect_memory_equal();
@@ -335,6 +339,46 @@ TEST(Top, ConfigWriteWhileBusyIsFlagged) {
   for (const auto& p : s.points) h.drv().push_point(p.x(), p.y(), p.z());
   h.bus().write32(omu::regs::kOccThres, 0);
   EXPECT_TRUE(h.drv().errors().write_while_busy());
+}
+
+// The exact effect of a configuration write that changes a parameter while the accelerator is
+// busy: it takes effect at once (docs/registers.md, ERR.write_while_busy), i.e. the updates the
+// PE applies before the write use the old value and every later one the new, none a mixture.
+// N hits on one voxel with HIT = 10, then HIT = 200 written while updates are still queued,
+// no clamping: the voxel ends at a*10 + (N-a)*200 for the a updates applied before the write,
+// with 0 < a < N (some updates were still queued), and the whole memory equals the model given
+// the same split.
+TEST(Top, ConfigWriteWhileBusyTakesEffectAtOnce) {
+  TopHarness h(kRows);
+  omu::MapConfig cfg = h.cfg();
+  cfg.params.hit = 10;
+  cfg.params.clamp_max = 32000;
+  h.configure(cfg);
+  const Key k{40000, 20000, 30000};
+  constexpr int kN = 60;
+  constexpr int16_t kNewHit = 200;
+  for (int i = 0; i < kN; ++i) h.drv().voxel_update(k, true);
+  ASSERT_TRUE(h.drv().busy()) << "the PE must still have queued updates";
+  h.bus().write32(omu::regs::kHit, uint32_t(kNewHit));
+  EXPECT_TRUE(h.drv().errors().write_while_busy());
+  h.drv().wait_idle();
+  const omu::QueryResult q = h.drv().query(k);
+  ASSERT_EQ(q.status, omu::kTagOccupied);
+  const int lo = q.lo, total_new = kN * kNewHit;
+  ASSERT_EQ((total_new - lo) % (kNewHit - cfg.params.hit), 0) << "log-odds " << lo << " is no split of old and new";
+  const int a = (total_new - lo) / (kNewHit - cfg.params.hit);
+  EXPECT_GT(a, 0);
+  EXPECT_LT(a, kN) << "the write must act on the updates still queued";
+  std::printf("[omu] HIT written while busy: %d of %d updates used the old value, %d the new (log-odds %d)\n", a, kN,
+              kN - a, lo);
+  omu::AccelModel m(kRows);
+  omu::PeParams p = cfg.params;
+  for (int i = 0; i < kN; ++i) {
+    if (i == a) p.hit = kNewHit;
+    m.voxel(k, true, p);
+  }
+  const omu::MemoryCheck mc = omu::check_memory(h.drv(), m);
+  EXPECT_TRUE(mc.ok()) << mc.mismatches << " of " << mc.words << " words differ";
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,13 @@ class TopHarness : public SimSession<Vomu_top> {
     o.max_queries = max_queries;
     const MapCheck r = check_map(o);
     EXPECT_TRUE(r.ok()) << r.summary();
+    // And, when the test asked the mirror for it (mirror().keep_insert_ray_tree()), the map read
+    // back against OctoMap's own insertRay per point: differences only on near-tie rays' keys.
+    if (mirror().has_insert_ray_tree()) {
+      const InsertRayCheck c = check_insert_ray(mirror(), r.hw_leaves_list, r.hw_nodes);
+      EXPECT_TRUE(c.ok()) << c.summary() << "\n  replay: " << omu::tb::replay();
+      std::printf("[omu]   vs insertRay: %s\n", c.summary().c_str());
+    }
     return r.queried;
   }
 

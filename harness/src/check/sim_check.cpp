@@ -5,6 +5,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <unordered_map>
 
 namespace omu {
 
@@ -19,6 +22,91 @@ void Mirror::configure(const MapConfig& c) {
   ray_.scale = f32_bits(static_cast<float>(1.0 / c.resolution));
   ray_.max_range = f32_bits(c.max_range > 0 ? static_cast<float>(c.max_range) : -1.0f);
   ref_ = std::make_unique<ref::Reference>(ref::Reference::quantized(c.resolution, c.params));
+  if (own_) keep_insert_ray_tree(own_opt_);
+}
+
+void Mirror::keep_insert_ray_tree(const InsertRayOptions& opt) {
+  own_opt_ = opt;
+  own_ = std::make_unique<ref::Reference>(ref::Reference::quantized(cfg_.resolution, cfg_.params));
+  own_rays_ = InsertRayRays{};
+  own_diff_keys_.clear();
+  own_refused_ = 0;
+}
+
+namespace {
+uint64_t pack_key(const Key& k) { return (uint64_t(k.x) << 32) | (uint64_t(k.y) << 16) | k.z; }
+}  // namespace
+
+// OctoMap's insertRay for the point, and the model's ray (just cast by model_) against
+// OctoMap's computeRayKeys of the same point (what insertRay casts).
+void Mirror::insert_ray_point(float x, float y, float z) {
+  InsertRayRays& st = own_rays_;
+  const uint64_t index = st.points++;
+  const float o[3] = {f32_from_bits(ray_.origin[0]), f32_from_bits(ray_.origin[1]), f32_from_bits(ray_.origin[2])};
+  const float p[3] = {x, y, z};
+  const octomap::point3d origin(o[0], o[1], o[2]), point(x, y, z);
+  // The accelerator's max range is the float32 of the configured one; OctoMap gets that value.
+  const double mr = cfg_.max_range > 0 ? double(static_cast<float>(cfg_.max_range)) : -1.0;
+  octomap::OcTree& tree = own_->tree();
+  raycmp::octomap_cast(tree, origin, point, mr, own_keyray_, &own_ray_);
+  // OctoMap's own insertRay. Not called where it is undefined: non-finite coordinates (floor of
+  // NaN in coordToKey), and rays longer than its KeyRay buffer (it writes past the buffer).
+  // Finite points outside the key range are refused by insertRay itself, as by octomap_cast.
+  if (!own_ray_.too_long && !(own_ray_.rejected && !(std::isfinite(x) && std::isfinite(y) && std::isfinite(z))))
+    tree.insertRay(origin, point, mr);
+  const auto& vox = model_.last_voxels();
+  const raycmp::RayComparison c = raycmp::compare_ray(model_.last_result(), model_.last_info(), vox, own_ray_, o,
+                                                      f32_from_bits(ray_.scale), model_.ray().frac_w(), &own_free_);
+  auto add_keys = [this](const std::vector<Key>& ks) {
+    for (const Key& k : ks) own_diff_keys_.insert(pack_key(k));
+  };
+  auto model_keys = [&vox] {
+    std::vector<Key> ks;
+    for (const RayVoxel& v : vox) ks.push_back(v.key);
+    return ks;
+  };
+  switch (c.outcome) {
+    case raycmp::RayOutcome::kRejected: ++st.rejected; return;
+    case raycmp::RayOutcome::kIdentical: ++st.compared; ++st.identical; return;
+    case raycmp::RayOutcome::kTooLong:
+      // OctoMap got nothing of this ray: every key the accelerator updated differs.
+      ++st.too_long;
+      add_keys(model_keys());
+      return;
+    default: break;
+  }
+  if (c.outcome != raycmp::RayOutcome::kRejectMismatch) ++st.compared;
+  if (c.outcome == raycmp::RayOutcome::kDiffers) {
+    ++st.differing;
+    if (c.diff.kind == raycmp::DiffKind::kOrder) ++st.order_ties;
+    else if (c.diff.kind == raycmp::DiffKind::kGuard) ++st.guard_ties;
+    else ++st.unexplained;
+    if (c.diff.exact_tie) ++st.exact_ties;
+    // The keys in one free sequence only (the hits are at the same key, checked above).
+    std::vector<uint64_t> a, b, d;
+    for (const Key& k : own_free_) a.push_back(pack_key(k));
+    for (const Key& k : own_ray_.keys) b.push_back(pack_key(k));
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    std::set_symmetric_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(d));
+    own_diff_keys_.insert(d.begin(), d.end());
+  } else {
+    // Reject, truncation, end or hit mismatch: never explained; both casts' keys differ.
+    ++st.unexplained;
+    add_keys(model_keys());
+    add_keys(own_ray_.keys);
+    if (!own_ray_.rejected) add_keys({own_ray_.end_key});
+  }
+  if (st.listed.size() < own_opt_.max_listed) {
+    DifferingRay r;
+    r.point = index;
+    std::copy(o, o + 3, r.origin);
+    std::copy(p, p + 3, r.p);
+    r.outcome = c.outcome;
+    r.diff = c.diff;
+    r.length = c.length;
+    st.listed.push_back(r);
+  }
 }
 
 void Mirror::set_origin(float x, float y, float z) {
@@ -39,24 +127,31 @@ RayResult Mirror::point(float x, float y, float z) {
   const auto& vox = model_.last_voxels();
   const auto& res = model_.last_results();
   for (size_t i = 0; i < vox.size(); ++i) {
-    if (res[i] == UpdateResult::kRefused)
+    if (res[i] == UpdateResult::kRefused) {
       ++refused_;
-    else
+      ++own_refused_;
+    } else {
       ref_->apply({vox[i].key, vox[i].hit});
+    }
   }
+  if (own_) insert_ray_point(x, y, z);
   return r;
 }
 
 void Mirror::voxel(const Key& k, bool hit) {
-  if (model_.voxel(k, hit, cfg_.params) == UpdateResult::kRefused)
+  if (model_.voxel(k, hit, cfg_.params) == UpdateResult::kRefused) {
     ++refused_;
-  else
+    ++own_refused_;
+  } else {
     ref_->apply({k, hit});
+    if (own_) own_->apply({k, hit});  // no ray: the same update in all three maps
+  }
 }
 
 void Mirror::clear_map() {
   model_.clear_map();
   ref_->clear();
+  if (own_) keep_insert_ray_tree(own_opt_);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -212,6 +307,145 @@ MapCheck check_map(Driver& drv, const Mirror& m, const MapCheckOptions& opt) {
   if (r.notes.size() < kMaxNotes && nq < query_notes.size())
     r.notes.insert(r.notes.end(), query_notes.begin() + long(nq),
                    query_notes.begin() + long(std::min(query_notes.size(), nq + kMaxNotes - r.notes.size())));
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Map against OctoMap's own insertRay
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+// A node: its depth (0 = root) and the key bits above it, packed.
+uint64_t pack_region(int depth, const Key& k) {
+  const int sh = 16 - depth;
+  const uint64_t x = depth ? uint64_t(k.x) >> sh : 0, y = depth ? uint64_t(k.y) >> sh : 0,
+                 z = depth ? uint64_t(k.z) >> sh : 0;
+  return (uint64_t(depth) << 48) | (x << 32) | (y << 16) | z;
+}
+
+std::string region_string(int depth, const Key& k) {
+  const int sh = 16 - depth;
+  auto f = [&](uint16_t v) { return depth ? (v >> sh) << sh : 0; };
+  return fmt::format("depth {} key ({},{},{})", depth, f(k.x), f(k.y), f(k.z));
+}
+
+const char* outcome_name(raycmp::RayOutcome o, const raycmp::Diff& d) {
+  switch (o) {
+    case raycmp::RayOutcome::kRejectMismatch: return "reject mismatch";
+    case raycmp::RayOutcome::kTruncMismatch: return "truncation mismatch";
+    case raycmp::RayOutcome::kEndMismatch: return "end-key mismatch";
+    case raycmp::RayOutcome::kHitMismatch: return "hit mismatch";
+    case raycmp::RayOutcome::kDiffers: return raycmp::to_string(d.kind);
+    default: return "?";
+  }
+}
+}  // namespace
+
+std::string InsertRayCheck::summary() const {
+  if (!done) return "insertRay check not done: " + not_done_reason;
+  std::string s = fmt::format(
+      "{}: OctoMap insertRay per point: {} rays compared, {} differ ({:.4f} %, cap {:.2f} %): {} axis-order / {} "
+      "end-guard near-ties ({} exact ties), {} unexplained; {} keys updated by one cast only; maps: {} differing "
+      "regions, {} explained by those keys, {} unexplained (accelerator {} nodes / {} leaves, OctoMap {} / {})",
+      ok() ? "MATCH" : "MISMATCH", rays.compared, rays.differing, 100.0 * differing_rate(), 100.0 * max_rate,
+      rays.order_ties, rays.guard_ties, rays.exact_ties, rays.unexplained, differing_keys, differences,
+      explained_differences, unexplained_differences, hw_nodes, hw_leaves, ref_nodes, ref_leaves);
+  if (rays.too_long) s += fmt::format("; {} rays too long for OctoMap's KeyRay, not inserted", rays.too_long);
+  for (const std::string& n : notes) s += "\n  " + n;
+  return s;
+}
+
+std::string to_string(const DifferingRay& r) {
+  return fmt::format("point #{} o=({:.9g},{:.9g},{:.9g}) p=({:.9g},{:.9g},{:.9g}) {}: key #{} gap {:.3g} voxel (tol "
+                     "{:.3g}){}, {} keys accelerator only, {} OctoMap only, {:.1f} voxels long",
+                     r.point, r.origin[0], r.origin[1], r.origin[2], r.p[0], r.p[1], r.p[2],
+                     outcome_name(r.outcome, r.diff), r.diff.index, r.diff.gap, r.diff.tol,
+                     r.diff.exact_tie ? " [exact tie]" : "", r.diff.only_model, r.diff.only_octomap, r.length);
+}
+
+InsertRayCheck check_insert_ray(const Mirror& m, const std::vector<Leaf>& hw_leaves, uint64_t hw_nodes) {
+  InsertRayCheck r;
+  r.max_rate = m.insert_ray_options().max_differing_ray_rate;
+  const ref::Reference* own = m.insert_ray_tree();
+  if (!own) {
+    r.not_done_reason = "the mirror keeps no insertRay tree (Mirror::keep_insert_ray_tree)";
+    return r;
+  }
+  r.rays = m.insert_ray_rays();
+  if (m.refused_since_insert_ray_tree()) {
+    r.not_done_reason = fmt::format("{} updates were refused (memory full): the maps cannot be equal",
+                                    m.refused_since_insert_ray_tree());
+    return r;
+  }
+  r.done = true;
+  for (const DifferingRay& d : r.rays.listed)
+    if (!(d.outcome == raycmp::RayOutcome::kDiffers && d.diff.kind != raycmp::DiffKind::kUnexplained) &&
+        r.notes.size() < kMaxNotes)
+      r.notes.push_back("UNEXPLAINED ray: " + to_string(d));
+  // Regions that hold a key updated by one cast only, at every depth.
+  const auto& keys = m.insert_ray_diff_keys();
+  r.differing_keys = keys.size();
+  std::unordered_set<uint64_t> touched;
+  for (const uint64_t pk : keys) {
+    const Key k{uint16_t(pk >> 32), uint16_t(pk >> 16), uint16_t(pk)};
+    for (int d = 0; d <= 16; ++d) touched.insert(pack_region(d, k));
+  }
+  const octomap::OcTree& t = own->tree();
+  r.ref_nodes = t.size();
+  r.ref_leaves = t.getNumLeafNodes();
+  r.hw_nodes = hw_nodes;
+  r.hw_leaves = hw_leaves.size();
+  std::unordered_set<uint64_t> seen;  // differing regions, each counted once
+  auto differ = [&](int depth, const Key& k, const std::string& what) {
+    if (!seen.insert(pack_region(depth, k)).second) return;
+    ++r.differences;
+    if (touched.count(pack_region(depth, k))) {
+      ++r.explained_differences;
+      return;
+    }
+    ++r.unexplained_differences;
+    if (r.notes.size() < kMaxNotes) r.notes.push_back("UNEXPLAINED map difference at " + region_string(depth, k) + ": " + what);
+  };
+  // The accelerator's leaves in OctoMap's tree.
+  std::unordered_map<uint64_t, int16_t> hw;  // region -> log-odds
+  for (const Leaf& l : hw_leaves) {
+    hw.emplace(pack_region(l.depth, l.key), l.lo);
+    ++r.leaves_compared;
+    const octomap::OcTreeKey ok(l.key.x, l.key.y, l.key.z);
+    const octomap::OcTreeNode* n = t.getRoot();
+    int depth = 0;
+    if (!n) {
+      differ(l.depth, l.key, "accelerator leaf, OctoMap's tree is empty");
+      continue;
+    }
+    while (depth < l.depth && t.nodeHasChildren(n)) {
+      const unsigned pos = octomap::computeChildIdx(ok, 15 - depth);
+      if (!t.nodeChildExists(n, pos)) break;
+      n = t.getNodeChild(n, pos);
+      ++depth;
+    }
+    const float lo = float(l.lo) / 4096.0f;
+    if (depth < l.depth && t.nodeHasChildren(n)) {
+      differ(l.depth, l.key, fmt::format("accelerator leaf (log-odds {}), unknown in OctoMap", lo));
+    } else if (depth < l.depth) {
+      differ(depth, l.key, fmt::format("OctoMap leaf at depth {} (log-odds {}), accelerator leaf at depth {} ({})",
+                                       depth, n->getLogOdds(), l.depth, lo));
+    } else if (t.nodeHasChildren(n)) {
+      differ(depth, l.key, fmt::format("accelerator leaf (log-odds {}), OctoMap inner node", lo));
+    } else if (n->getLogOdds() != lo) {
+      differ(depth, l.key, fmt::format("log-odds: accelerator {}, OctoMap {}", lo, n->getLogOdds()));
+    }
+  }
+  // OctoMap's leaves that no accelerator leaf equals: unknown there, or the accelerator deeper.
+  for (auto it = t.begin_leafs(), e = t.end_leafs(); it != e; ++it) {
+    ++r.leaves_compared;
+    const int depth = int(it.getDepth());
+    const Key k{it.getKey()[0], it.getKey()[1], it.getKey()[2]};
+    bool covered = false;
+    for (int d = 1; d <= depth && !covered; ++d) covered = hw.count(pack_region(d, k)) != 0;
+    if (!covered)
+      differ(depth, k, fmt::format("OctoMap leaf (log-odds {}), accelerator unknown or deeper", it->getLogOdds()));
+  }
   return r;
 }
 

@@ -12,6 +12,9 @@
 //   check_map()        the map against OctoMap: the front door (every OctoMap leaf queried
 //                      through QUERY_*) and the back door (the whole tree read back with
 //                      Driver::walk_map, leaf by leaf, node counts);
+//   check_insert_ray() the map against OctoMap's own insertRay, point by point (when the Mirror
+//                      was asked to keep that tree too): every difference must come from a
+//                      near-tie ray, counted and listed;
 //   compare_classes()  an informational comparison of two OcTrees' occupancy classes (e.g. the
 //                      accelerator's map against OctoMap run with its own ray casting).
 // Every check returns a report with counts and the first mismatches as text (key,
@@ -22,13 +25,45 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
+#include "omu/check/ray_compare.h"
 #include "omu/model/accel_model.h"
 #include "omu/driver/driver.h"
 #include "omu/ref/octomap_ref.h"
 
 namespace omu {
+
+// The end-to-end comparison with OctoMap's own ray casting (Mirror::keep_insert_ray_tree,
+// check_insert_ray). The differing-ray cap is the bound of docs/ray_caster.md for real scans.
+struct InsertRayOptions {
+  double max_differing_ray_rate = 0.003;  // differing rays / rays compared
+  size_t max_listed = 1000;               // rays listed in InsertRayCheck::rays
+};
+
+// One ray whose free keys differ from OctoMap's (a near-tie, or unexplained).
+struct DifferingRay {
+  uint64_t point = 0;             // index among the points pushed since the tree started (0-based)
+  float origin[3] = {0, 0, 0};
+  float p[3] = {0, 0, 0};
+  raycmp::RayOutcome outcome = raycmp::RayOutcome::kDiffers;
+  raycmp::Diff diff;              // outcome kDiffers: the classification (kind, gap, tol, keys)
+  double length = 0;              // voxels
+};
+
+// The per-ray part, accumulated by the Mirror as points go through it.
+struct InsertRayRays {
+  uint64_t points = 0;          // points given to both
+  uint64_t compared = 0;        // cast by both and compared
+  uint64_t rejected = 0;        // rejected by both (NaN/Inf, outside the key range)
+  uint64_t too_long = 0;        // beyond OctoMap's KeyRay buffer: not given to insertRay
+  uint64_t identical = 0;
+  uint64_t differing = 0;       // free keys differ (order + guard + unexplained_keys)
+  uint64_t order_ties = 0, guard_ties = 0, exact_ties = 0;
+  uint64_t unexplained = 0;     // an unexplained key difference, or a reject/truncation/end/hit mismatch
+  std::vector<DifferingRay> listed;  // the first InsertRayOptions::max_listed differing rays
+};
 
 class Mirror {
  public:
@@ -54,13 +89,36 @@ class Mirror {
   uint64_t points_pushed() const { return pushed_; }
   uint64_t refused_updates() const { return refused_; }
 
+  // Also keep a third map: an OcTree with the quantised parameters built by OctoMap's own
+  // insertRay(origin, point, max range) per point (its ray casting, not the model's), and
+  // compare each point's ray with the model's as it goes (see check_insert_ray). Costs a
+  // second ray cast and tree per point. Starts empty; configure() and clear_map() empty it.
+  void keep_insert_ray_tree(const InsertRayOptions& opt = {});
+  bool has_insert_ray_tree() const { return own_ != nullptr; }
+  const ref::Reference* insert_ray_tree() const { return own_.get(); }
+  const InsertRayRays& insert_ray_rays() const { return own_rays_; }
+  const InsertRayOptions& insert_ray_options() const { return own_opt_; }
+  // Keys updated by one of the two casts of a ray but not by the other, since the tree started.
+  const std::unordered_set<uint64_t>& insert_ray_diff_keys() const { return own_diff_keys_; }
+  uint64_t refused_since_insert_ray_tree() const { return own_refused_; }
+
  private:
+  void insert_ray_point(float x, float y, float z);
   AccelModel model_;
   std::unique_ptr<ref::Reference> ref_;
   MapConfig cfg_;
   RayConfig ray_;
   uint64_t pushed_ = 0;
   uint64_t refused_ = 0;
+  // keep_insert_ray_tree
+  std::unique_ptr<ref::Reference> own_;
+  InsertRayOptions own_opt_;
+  InsertRayRays own_rays_;
+  std::unordered_set<uint64_t> own_diff_keys_;
+  uint64_t own_refused_ = 0;
+  octomap::KeyRay own_keyray_;
+  raycmp::RefRay own_ray_;
+  std::vector<Key> own_free_;
 };
 
 // Up to kMaxNotes mismatch descriptions are kept per report.
@@ -114,6 +172,32 @@ struct MapCheck {
 };
 // Waits for idle. OctoMap is m.ref(); the accelerator is reached through drv.
 MapCheck check_map(Driver& drv, const Mirror& m, const MapCheckOptions& opt = {});
+
+// The accelerator's map (its leaves, read back) against Mirror::insert_ray_tree(): leaf regions
+// (key prefix and depth) where the two differ in value, depth or presence. A difference is
+// explained when its region holds a key one cast updated and the other did not
+// (Mirror::insert_ray_diff_keys: only those keys saw different updates; every other voxel had
+// the same updates in the same order, so the same value, and pruning follows from the values).
+struct InsertRayCheck {
+  bool done = false;            // false: the Mirror keeps no insertRay tree, or refused updates
+  std::string not_done_reason;
+  InsertRayRays rays;
+  double max_rate = 0;          // InsertRayOptions::max_differing_ray_rate
+  uint64_t differing_keys = 0;  // keys updated by one cast only
+  uint64_t hw_nodes = 0, hw_leaves = 0, ref_nodes = 0, ref_leaves = 0;
+  uint64_t leaves_compared = 0;           // hardware and OctoMap leaves looked up in the other map
+  uint64_t differences = 0;               // differing regions
+  uint64_t explained_differences = 0;     // of those, holding a key of a differing ray
+  uint64_t unexplained_differences = 0;
+  std::vector<std::string> notes;         // the first unexplained differences and rays
+
+  double differing_rate() const { return rays.compared ? double(rays.differing) / double(rays.compared) : 0.0; }
+  bool over_cap() const { return differing_rate() > max_rate; }
+  bool ok() const { return done && rays.unexplained == 0 && unexplained_differences == 0 && !over_cap(); }
+  std::string summary() const;
+};
+std::string to_string(const DifferingRay& r);  // one line: point, origin, kind, gap, keys
+InsertRayCheck check_insert_ray(const Mirror& m, const std::vector<Leaf>& hw_leaves, uint64_t hw_nodes);
 
 // Occupancy classes of two trees over each other's leaves (informational): every leaf of `a` is
 // looked up in `b` (OcTree::search at the leaf's centre) and vice versa.

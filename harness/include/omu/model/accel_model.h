@@ -32,7 +32,8 @@ class AccelModel {
   // to the PEs. Returns what the ray caster did.
   RayResult point(const RayConfig& rc, const RayPoint& p, const PeParams& pp) {
     buf_.clear();
-    const RayResult r = ray_.cast(rc, p, &buf_);
+    const RayResult r = ray_.cast(rc, p, &buf_, &info_);
+    last_ = r;
     switch (r) {
       case RayResult::kCast:
         ++cnt_.points_accepted;
@@ -69,6 +70,9 @@ class AccelModel {
   // update, memory full, changed nothing).
   const std::vector<RayVoxel>& last_voxels() const { return buf_; }
   const std::vector<UpdateResult>& last_results() const { return res_; }
+  // What the ray caster did with the last point() (end point and keys, truncation).
+  const RayInfo& last_info() const { return info_; }
+  RayResult last_result() const { return last_; }
 
  private:
   CoreModel core_;
@@ -76,6 +80,8 @@ class AccelModel {
   AccelCounters cnt_;
   std::vector<RayVoxel> buf_;
   std::vector<UpdateResult> res_;
+  RayInfo info_;
+  RayResult last_ = RayResult::kCast;
 };
 
 }  // namespace omu

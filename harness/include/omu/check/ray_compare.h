@@ -1,7 +1,8 @@
 // Copyright 2026 The OMU Authors
 // SPDX-License-Identifier: Apache-2.0
 //
-// The OctoMap side of the ray-caster comparison: one ray at a time through OctoMap's own
+// The OctoMap side of the ray-caster comparison (test_ray_vs_octomap, and the insertRay check
+// of omu::Mirror): one ray at a time through OctoMap's own
 // computeRayKeys (the same steps as omu::ref::ray_updates, which is checked to give the same
 // stream on the real scans), and a classifier that explains every difference between the
 // model's key sequence and OctoMap's.
@@ -37,7 +38,7 @@
 #include "omu/model/pe_model.h"
 #include "omu/model/ray_model.h"
 
-namespace omu::raytest {
+namespace omu::raycmp {
 
 struct RefRay {
   bool rejected = false;   // NaN/Inf, origin or end key out of range
@@ -227,6 +228,84 @@ inline Diff classify(const Segment& seg, unsigned frac_w, const std::vector<Key>
   return r;
 }
 
+// One ray of the model against OctoMap's cast of the same point (octomap_cast): the first
+// disagreement, in this order, or how the free-key sequences compare.
+enum class RayOutcome {
+  kTooLong,         // OctoMap's KeyRay would overflow: not compared
+  kRejectMismatch,  // one side rejected the point, the other cast it
+  kRejected,        // both rejected it
+  kTruncMismatch,   // beyond max range on one side only
+  kEndMismatch,     // end key, or the truncated end point's float bits, differ
+  kHitMismatch,     // hit on one side only, or at another key
+  kIdentical,       // same free keys in the same order, same hit
+  kDiffers,         // free keys differ: see diff (near-tie or unexplained)
+};
+
+struct RayComparison {
+  RayOutcome outcome = RayOutcome::kIdentical;
+  Diff diff;             // kDiffers: the classification
+  double length = 0;     // kDiffers: the segment's length in voxels
+  // Every outcome but the mismatches is explained; kDiffers only if diff is a near-tie.
+  bool explained() const {
+    switch (outcome) {
+      case RayOutcome::kTooLong:
+      case RayOutcome::kRejected:
+      case RayOutcome::kIdentical: return true;
+      case RayOutcome::kDiffers: return diff.kind != DiffKind::kUnexplained;
+      default: return false;
+    }
+  }
+};
+
+// model_result/info/voxels: RayCasterModel::cast of the point from origin o (float32) at voxel
+// scale `scale`; ref: octomap_cast of the same point. *free receives the model's free keys
+// (when the outcome is kIdentical or kDiffers).
+inline RayComparison compare_ray(RayResult model_result, const RayInfo& info, const std::vector<RayVoxel>& voxels,
+                                 const RefRay& ref, const float o[3], float scale, unsigned frac_w,
+                                 std::vector<Key>* free) {
+  RayComparison c;
+  free->clear();
+  if (ref.too_long) {
+    c.outcome = RayOutcome::kTooLong;
+    return c;
+  }
+  const bool model_rej = model_result != RayResult::kCast;
+  if (model_rej != ref.rejected) {
+    c.outcome = RayOutcome::kRejectMismatch;
+    return c;
+  }
+  if (model_rej) {
+    c.outcome = RayOutcome::kRejected;
+    return c;
+  }
+  if (info.truncated != ref.truncated) {
+    c.outcome = RayOutcome::kTruncMismatch;
+    return c;
+  }
+  if (!(info.end_key == ref.end_key) ||
+      (info.truncated && (info.end[0] != f32_bits(ref.end.x()) || info.end[1] != f32_bits(ref.end.y()) ||
+                          info.end[2] != f32_bits(ref.end.z())))) {
+    c.outcome = RayOutcome::kEndMismatch;
+    return c;
+  }
+  bool model_hit = false;
+  for (const RayVoxel& v : voxels) {
+    if (v.hit) model_hit = true;
+    else free->push_back(v.key);
+  }
+  if (model_hit != ref.hit || (model_hit && !(voxels.back().key == ref.end_key))) {
+    c.outcome = RayOutcome::kHitMismatch;
+    return c;
+  }
+  if (*free == ref.keys) return c;
+  const float e[3] = {f32_from_bits(info.end[0]), f32_from_bits(info.end[1]), f32_from_bits(info.end[2])};
+  const Segment seg = make_segment(o, e, scale);
+  c.outcome = RayOutcome::kDiffers;
+  c.length = seg.length;
+  c.diff = classify(seg, frac_w, *free, ref.keys, ref.end_key);
+  return c;
+}
+
 inline std::string keys_to_string(const std::vector<Key>& ks, size_t from, size_t n) {
   std::string s;
   for (size_t i = from; i < ks.size() && i < from + n; ++i) {
@@ -237,4 +316,4 @@ inline std::string keys_to_string(const std::vector<Key>& ks, size_t from, size_
   return s;
 }
 
-}  // namespace omu::raytest
+}  // namespace omu::raycmp
