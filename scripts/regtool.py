@@ -21,7 +21,10 @@ JSON format (see the comment at the top of rtl/reg/omu_regs.json):
            width: 32|64 (64: ro only, two words NAME_LO/NAME_HI), count: N (ro only),
            qe: bool (rw only), group: [rw register names] (push only)}
   FIELD = {name (lower_snake), bits "msb:lsb" | "bit", desc, access (default: the register's),
-           reset (rw, w1c, const), const: bool (ro only), set_by: "slverr" (w1c only)}
+           reset (rw, w1c, const), const: bool (ro only),
+           set_by: "slverr" | "push_timeout" (w1c only: set by the register file itself),
+           role: "push_timeout" (one rw field: a push that waits this many cycles for its
+           ready is dropped and answered SLVERR; 0: wait forever)}
 
 The generated SV stays inside the subset Verilator 5.006 and Yosys 0.23 both accept
 (docs/style.md): qualified package names, no casts to types, no struct literals, no two packed
@@ -46,7 +49,8 @@ OUTPUTS = (OUT_PKG, OUT_RTL, OUT_HDR, OUT_DOC)
 
 ACCESS = ("ro", "rw", "w1c", "wo_pulse", "push")
 REG_KEYS = {"name", "offset", "access", "desc", "fields", "width", "count", "qe", "group"}
-FIELD_KEYS = {"name", "bits", "desc", "access", "reset", "const", "set_by"}
+FIELD_KEYS = {"name", "bits", "desc", "access", "reset", "const", "set_by", "role"}
+SET_BY = ("slverr", "push_timeout")
 # Member names the generator adds to the structs; fields may not use them.
 GEN_MEMBERS = {"qe", "valid", "ready"}
 SV_KEYWORDS = set("""
@@ -123,8 +127,11 @@ class Field:
         if self.const and self.access != "ro":
             raise MapError("%s: const is only for ro fields" % where)
         self.set_by = d.get("set_by")
-        if self.set_by is not None and (self.access != "w1c" or self.set_by != "slverr"):
-            raise MapError("%s: set_by must be \"slverr\" on a w1c field" % where)
+        if self.set_by is not None and (self.access != "w1c" or self.set_by not in SET_BY):
+            raise MapError("%s: set_by must be one of %s on a w1c field" % (where, SET_BY))
+        self.role = d.get("role")
+        if self.role is not None and (self.role != "push_timeout" or self.access != "rw"):
+            raise MapError("%s: role must be \"push_timeout\" on an rw field" % where)
         has_reset = "reset" in d
         if self.access in ("rw", "w1c") or self.const:
             if not has_reset:
@@ -289,7 +296,7 @@ class Reg:
         if self.owner is not None:
             return m  # storage is seen through the push register's transfer
         for f in reversed(self.fields):
-            if f.access == "rw":
+            if f.access == "rw" and f.role is None:  # a role field is used inside the register file
                 m.append((f.name, f.width, "rw", f, "%s[%s]" % (self.name, bits_str(f))))
             elif f.access == "w1c":
                 m.append((f.name, f.width, "w1c", f, "%s[%s], sticky value" % (self.name, bits_str(f))))
@@ -404,6 +411,19 @@ class RegMap:
                 raise MapError("0x%03x (and %d more words) is neither a register nor reserved"
                                % (missing[0], len(missing) - 1))
         self.words = words
+        # the push timeout: one rw field with role push_timeout, and the w1c flag it sets
+        roles = [(r, f) for r in self.regs for f in r.fields if f.role == "push_timeout"]
+        flags = [(r, f) for r in self.regs for f in r.fields if f.set_by == "push_timeout"]
+        if len(roles) > 1 or len(flags) > 1:
+            raise MapError("at most one push_timeout field and one flag set by it")
+        if bool(roles) != bool(flags):
+            raise MapError("a push_timeout field needs a w1c flag with set_by push_timeout, and back")
+        if roles and (roles[0][0].count > 1 or not any(r.is_push for r in self.regs)):
+            raise MapError("push_timeout: a single register, and push registers to time out")
+        if roles and roles[0][1].width != 32:
+            raise MapError("push_timeout: the field must be 32 bits")
+        self.push_timeout = roles[0][1] if roles else None
+        self.push_timeout_reg = roles[0][0] if roles else None
         # reg2hw / hw2reg layout: members of the top structs, first register = MSB
         self.reg2hw = []  # (reg, members, width)
         self.hw2reg = []
@@ -773,6 +793,10 @@ def _rtl_storage(rm):
     if pushes:
         o.append("  logic         push_pending;  // a push waits for its ready: B is held\n")
         o.append("  logic         push_done;     // a push is taken at this edge: B is sent\n")
+        if rm.push_timeout is not None:
+            o.append("  logic [31:0]  push_wait_q, push_wait_d;  // cycles the pending push has waited\n")
+            o.append("  logic         push_abort;    // it waited %s cycles: dropped, SLVERR\n"
+                     % rm.push_timeout_reg.name)
     if regs64:
         o.append("  logic [31:0]  snap_q, snap_d;            // _HI word captured by a _LO read\n")
         o.append("  logic [AW-1:0] snap_addr_q, snap_addr_d;  // address of that _HI word\n")
@@ -881,6 +905,14 @@ def _rtl_write_decode(rm):
         o.append("  assign push_pending = %s;\n" % " | ".join("%s_valid_q" % r.lname for r in pushes))
         o.append("  assign push_done    = %s;\n" % " |\n                        ".join(
             "(%s_valid_q & hw2reg_i.%s.ready)" % (r.lname, r.lname) for r in pushes))
+        if rm.push_timeout is not None:
+            t = rm.push_timeout.sv + "_q"
+            o.append("  // A push that waits %s cycles for its ready (0: forever) is dropped and\n"
+                     "  // answered SLVERR, so that the write channel, and CTRL.soft_reset behind it,\n"
+                     "  // is never blocked for longer than that.\n" % t)
+            o.append("  assign push_abort   = push_pending & ~push_done & (%s != '0) &\n"
+                     "                        (push_wait_q >= %s - 32'd1);\n" % (t, t))
+            o.append("  assign push_wait_d  = (push_pending & ~push_done & ~push_abort) ? push_wait_q + 32'd1 : '0;\n")
     o.append("  // Each SLVERR (write or read) sets ERR.axi_error.\n")
     o.append("  assign slverr = (reg_wreq && !wr_hit) || (reg_rreq && !rd_hit);\n\n")
     o.append("  always_comb begin : p_write\n")
@@ -899,7 +931,8 @@ def _rtl_write_decode(rm):
         if r.qe:
             o.append("    %s_qe_d = 1'b0;\n" % r.lname)
         if r.is_push:
-            o.append("    %s_valid_d = %s_valid_q & ~hw2reg_i.%s.ready;\n" % (r.lname, r.lname, r.lname))
+            o.append("    %s_valid_d = %s_valid_q & ~hw2reg_i.%s.ready%s;\n"
+                     % (r.lname, r.lname, r.lname, " & ~push_abort" if rm.push_timeout is not None else ""))
     o.append("    if (reg_wreq) begin\n")
     o.append("      unique case (reg_waddr)\n")
     case_start = len(o)
@@ -950,7 +983,8 @@ def _rtl_write_decode(rm):
         for f in r.fields:
             if f.access != "w1c":
                 continue
-            setx = "{%d{slverr}}" % f.width if f.width > 1 else "slverr"
+            src = "slverr" if f.set_by == "slverr" else "push_abort"
+            setx = "{%d{%s}}" % (f.width, src) if f.width > 1 else src
             if f.set_by is None:
                 setx = "hw2reg_i.%s.%s_set" % (r.lname, f.name)
             o.append("    %s_d = (%s_q & ~%s_clr) | %s;  // a set wins over a clear\n"
@@ -958,10 +992,16 @@ def _rtl_write_decode(rm):
     o.append("  end\n")
     if pushes:
         o.append("  // A write completes now, except an accepted push, which completes with its ready.\n")
-        o.append("  assign reg_wack = (reg_wreq && !wr_push) || push_done;\n")
+        if rm.push_timeout is not None:
+            o.append("  assign reg_wack = (reg_wreq && !wr_push) || push_done || push_abort;\n")
+        else:
+            o.append("  assign reg_wack = (reg_wreq && !wr_push) || push_done;\n")
     else:
         o.append("  assign reg_wack = reg_wreq;\n")
-    o.append("  assign reg_werr = reg_wreq && !wr_hit;\n")
+    if rm.push_timeout is not None:
+        o.append("  assign reg_werr = (reg_wreq && !wr_hit) || push_abort;\n")
+    else:
+        o.append("  assign reg_werr = reg_wreq && !wr_hit;\n")
     if regs64:
         o.append("""
   // 64-bit reads: a _LO read captures the _HI word for the _HI read that follows.
@@ -1005,6 +1045,9 @@ def _rtl_flops(rm):
         if r.is_push:
             ff_reset.append("%s_valid_q <= 1'b0;" % r.lname)
             ff_copy.append("%s_valid_q <= %s_valid_d;" % (r.lname, r.lname))
+    if rm.push_timeout is not None:
+        ff_reset.append("push_wait_q <= '0;")
+        ff_copy.append("push_wait_q <= push_wait_d;")
     if regs64:
         ff_reset += ["snap_q <= '0;", "snap_addr_q <= '0;", "snap_valid_q <= 1'b0;"]
         ff_copy += ["snap_q <= snap_d;", "snap_addr_q <= snap_addr_d;", "snap_valid_q <= snap_valid_d;"]
@@ -1052,11 +1095,16 @@ def _rtl_assertions(rm):
         o.append("  `OMU_ASSERT(NoWriteWhilePush_A, !(reg_wreq && push_pending))\n")
         o.append("  `OMU_ASSERT(OnePushPending_A, $onehot0({%s}))\n"
                  % ", ".join("%s_valid_q" % r.lname for r in pushes))
+        abort = " && !push_abort" if rm.push_timeout is not None else ""
         for r in pushes:
-            o.append("  // %s: valid and its data hold until ready.\n" % r.name)
-            o.append("  `OMU_ASSERT(%sHold_A, reg2hw_o.%s.valid && !hw2reg_i.%s.ready |=>\n"
+            o.append("  // %s: valid and its data hold until ready%s.\n"
+                     % (r.name, " (or the push timeout drops it)" if abort else ""))
+            o.append("  `OMU_ASSERT(%sHold_A, reg2hw_o.%s.valid && !hw2reg_i.%s.ready%s |=>\n"
                      "              reg2hw_o.%s.valid && $stable(reg2hw_o.%s))\n"
-                     % (r.camel, r.lname, r.lname, r.lname, r.lname))
+                     % (r.camel, r.lname, r.lname, abort, r.lname, r.lname))
+        if abort:
+            o.append("  // A push is dropped only after it waited, and the B it gets is SLVERR.\n")
+            o.append("  `OMU_ASSERT(PushAbortOnlyWhenPending_A, push_abort |-> push_pending && !push_done)\n")
     for r in rm.regs:
         pulses = [f for f in r.fields if f.access == "wo_pulse"]
         if pulses:
@@ -1164,7 +1212,7 @@ struct FieldInfo {
   int reg2hw_lsb;        // position in reg2hw_t (group members: in their push register's member)
   int hw2reg_lsb;        // kRo: position of the value in hw2reg_t (element 0 of an array)
   int hw2reg_set_lsb;    // kW1c: position of <field>_set in hw2reg_t
-  bool set_by_slverr;    // kW1c set by the register file on SLVERR
+  bool set_by_regfile;   // kW1c set by the register file itself (SLVERR, push timeout), no _set input
 };
 
 struct RegInfo {
@@ -1321,7 +1369,7 @@ file `rtl/reg/omu_regs.sv` and the C++ header `harness/include/omu/driver/omu_re
             else:
                 reset = "hw"
             d = f.desc
-            if f.set_by == "slverr":
+            if f.set_by is not None:
                 d += " (set by the register file itself)"
             o.append("| `%s` | `%s` | %s | %s | %s |\n" % (bits_str(f), f.name, a, reset, md(d)))
     return "".join(o)

@@ -168,9 +168,12 @@ module omu_cmd_dispatch #(
     end
   end
 
+  // The register file drops a push that waited PUSH_TIMEOUT cycles (ERR.push_timeout): its
+  // valid may fall without a transfer.
   omu_fifo #(
-    .Depth(CmdDepth),
-    .Width(CmdW)
+    .Depth        (CmdDepth),
+    .Width        (CmdW),
+    .InMayWithdraw(1'b1)
   ) u_cmd_fifo (
     .clk_i,
     .rst_ni,

@@ -22,7 +22,8 @@
 //   clr_i           synchronous flush: empties the FIFO at the next edge
 //   in_valid_i      write request. The source must not wait for in_ready_o before raising
 //                   it, and while in_valid_i & !in_ready_o it must hold in_valid_i and
-//                   in_data_i stable (checked by InHold_A).
+//                   in_data_i stable (checked by InHold_A), unless InMayWithdraw is set: then
+//                   it may drop a waiting request (the register file's push timeout does).
 //   in_ready_o      = !full_o, registered state only (independent of every input)
 //   in_data_i       write data
 //   out_valid_o     = !empty_o, registered state only; never waits for out_ready_i. While
@@ -37,6 +38,9 @@
 module omu_fifo #(
   parameter int unsigned Depth = 4,
   parameter int unsigned Width = 8,
+  // 1: the source may withdraw in_valid_i before in_ready_o (InHold_A is off); the FIFO's own
+  // behaviour does not depend on it.
+  parameter bit InMayWithdraw = 1'b0,
   localparam int unsigned CountW = $clog2(Depth + 1)
 ) (
   input  logic              clk_i,
@@ -138,8 +142,9 @@ module omu_fifo #(
   // Read side: valid and data hold while stalled.
   `OMU_ASSERT(OutHold_A, out_valid_o && !out_ready_i && !clr_i |=>
                          out_valid_o && $stable(out_data_o))
-  // Write side: the source holds valid and data while stalled (protocol of the upstream).
+  // Write side: the source holds valid and data while stalled (protocol of the upstream),
+  // unless it may withdraw a request; then valid and data still hold while valid stays high.
   `OMU_ASSERT(InHold_A, in_valid_i && !in_ready_o && !clr_i |=>
-                        in_valid_i && $stable(in_data_i))
+                        (in_valid_i || InMayWithdraw) && (!in_valid_i || $stable(in_data_i)))
 
 endmodule : omu_fifo

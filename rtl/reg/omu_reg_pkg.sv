@@ -31,6 +31,7 @@ package omu_reg_pkg;
   localparam logic [AddrW-1:0] CtrlOffset               = 12'h020;  // CTRL, wo_pulse
   localparam logic [AddrW-1:0] StatusOffset             = 12'h024;  // STATUS, ro
   localparam logic [AddrW-1:0] ErrOffset                = 12'h028;  // ERR, w1c
+  localparam logic [AddrW-1:0] PushTimeoutOffset        = 12'h02c;  // PUSH_TIMEOUT, rw
   localparam logic [AddrW-1:0] ResScaleOffset           = 12'h040;  // RES_SCALE, rw
   localparam logic [AddrW-1:0] OriginXOffset            = 12'h044;  // ORIGIN_X, rw
   localparam logic [AddrW-1:0] OriginYOffset            = 12'h048;  // ORIGIN_Y, rw
@@ -112,6 +113,8 @@ package omu_reg_pkg;
   localparam logic         ErrOverflowResval          = 1'h0;  // ERR.overflow
   localparam logic         ErrAxiErrorResval          = 1'h0;  // ERR.axi_error
   localparam logic         ErrWriteWhileBusyResval    = 1'h0;  // ERR.write_while_busy
+  localparam logic         ErrPushTimeoutResval       = 1'h0;  // ERR.push_timeout
+  localparam logic [31:0]  PushTimeoutCyclesResval    = 32'h1000000;  // PUSH_TIMEOUT.cycles
   localparam logic [31:0]  ResScaleValueResval        = 32'h40a00000;  // RES_SCALE.value
   localparam logic [31:0]  OriginXValueResval         = 32'h0;  // ORIGIN_X.value
   localparam logic [31:0]  OriginYValueResval         = 32'h0;  // ORIGIN_Y.value
@@ -142,6 +145,7 @@ package omu_reg_pkg;
   } ctrl_reg2hw_t;
 
   typedef struct packed {
+    logic         push_timeout;          // ERR[5], sticky value
     logic         write_while_busy;      // ERR[4], sticky value
     logic         axi_error;             // ERR[3], sticky value
     logic         overflow;              // ERR[2], sticky value
@@ -229,8 +233,8 @@ package omu_reg_pkg;
   } rb_row_reg2hw_t;
 
   typedef struct packed {
-    ctrl_reg2hw_t            ctrl;              // [493:490]
-    err_reg2hw_t             err;               // [489:485]
+    ctrl_reg2hw_t            ctrl;              // [494:491]
+    err_reg2hw_t             err;               // [490:485]
     res_scale_reg2hw_t       res_scale;         // [484:452]
     origin_x_reg2hw_t        origin_x;          // [451:419]
     origin_y_reg2hw_t        origin_y;          // [418:386]
@@ -245,7 +249,7 @@ package omu_reg_pkg;
     vox_z_reg2hw_t           vox_z;             // [137:88]
     query_z_reg2hw_t         query_z;           // [87:39]
     rb_row_reg2hw_t          rb_row;            // [38:0]
-  } reg2hw_t;  // 494 bits
+  } reg2hw_t;  // 495 bits
 
   // -------------------------------------------------------------------------------------------
   // hw2reg: hardware -> register file

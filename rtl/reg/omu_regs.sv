@@ -127,6 +127,9 @@ module omu_regs (
   logic         err_axi_error_clr;     // written 1s
   logic         err_write_while_busy_q, err_write_while_busy_d;  // ERR[4] w1c
   logic         err_write_while_busy_clr;     // written 1s
+  logic         err_push_timeout_q, err_push_timeout_d;  // ERR[5] w1c
+  logic         err_push_timeout_clr;     // written 1s
+  logic [31:0]  push_timeout_cycles_q, push_timeout_cycles_d;  // PUSH_TIMEOUT[31:0] rw
   logic [31:0]  res_scale_value_q, res_scale_value_d;  // RES_SCALE[31:0] rw
   logic         res_scale_qe_q, res_scale_qe_d;
   logic [31:0]  origin_x_value_q, origin_x_value_d;  // ORIGIN_X[31:0] rw
@@ -166,6 +169,8 @@ module omu_regs (
   logic         rb_row_valid_q, rb_row_valid_d;
   logic         push_pending;  // a push waits for its ready: B is held
   logic         push_done;     // a push is taken at this edge: B is sent
+  logic [31:0]  push_wait_q, push_wait_d;  // cycles the pending push has waited
+  logic         push_abort;    // it waited PUSH_TIMEOUT cycles: dropped, SLVERR
   logic [31:0]  snap_q, snap_d;            // _HI word captured by a _LO read
   logic [AW-1:0] snap_addr_q, snap_addr_d;  // address of that _HI word
   logic         snap_valid_q, snap_valid_d;
@@ -193,7 +198,9 @@ module omu_regs (
   logic [31:0] status_rval;
   assign status_rval = {hw2reg_i.status.cmd_fifo_level, 7'h0, hw2reg_i.status.rb_done, 2'h0, hw2reg_i.status.cmd_fifo_full, hw2reg_i.status.cmd_fifo_empty, hw2reg_i.status.error, hw2reg_i.status.scan_open, hw2reg_i.status.idle, hw2reg_i.status.busy};
   logic [31:0] err_rval;
-  assign err_rval = {27'h0, err_write_while_busy_q, err_axi_error_q, err_overflow_q, err_point_range_q, err_point_nan_q};
+  assign err_rval = {26'h0, err_push_timeout_q, err_write_while_busy_q, err_axi_error_q, err_overflow_q, err_point_range_q, err_point_nan_q};
+  logic [31:0] push_timeout_rval;
+  assign push_timeout_rval = push_timeout_cycles_q;
   logic [31:0] res_scale_rval;
   assign res_scale_rval = res_scale_value_q;
   logic [31:0] origin_x_rval;
@@ -366,6 +373,8 @@ module omu_regs (
         reg_rdata = status_rval;
       omu_reg_pkg::ErrOffset:  // ERR
         reg_rdata = err_rval;
+      omu_reg_pkg::PushTimeoutOffset:  // PUSH_TIMEOUT
+        reg_rdata = push_timeout_rval;
       omu_reg_pkg::ResScaleOffset:  // RES_SCALE
         reg_rdata = res_scale_rval;
       omu_reg_pkg::OriginXOffset:  // ORIGIN_X
@@ -885,6 +894,12 @@ module omu_regs (
                         (vox_z_valid_q & hw2reg_i.vox_z.ready) |
                         (query_z_valid_q & hw2reg_i.query_z.ready) |
                         (rb_row_valid_q & hw2reg_i.rb_row.ready);
+  // A push that waits push_timeout_cycles_q cycles for its ready (0: forever) is dropped and
+  // answered SLVERR, so that the write channel, and CTRL.soft_reset behind it,
+  // is never blocked for longer than that.
+  assign push_abort   = push_pending & ~push_done & (push_timeout_cycles_q != '0) &
+                        (push_wait_q >= push_timeout_cycles_q - 32'd1);
+  assign push_wait_d  = (push_pending & ~push_done & ~push_abort) ? push_wait_q + 32'd1 : '0;
   // Each SLVERR (write or read) sets ERR.axi_error.
   assign slverr = (reg_wreq && !wr_hit) || (reg_rreq && !rd_hit);
 
@@ -900,6 +915,8 @@ module omu_regs (
     err_overflow_clr = '0;
     err_axi_error_clr = '0;
     err_write_while_busy_clr = '0;
+    err_push_timeout_clr = '0;
+    push_timeout_cycles_d = push_timeout_cycles_q;
     res_scale_value_d = res_scale_value_q;
     res_scale_qe_d = 1'b0;
     origin_x_value_d = origin_x_value_q;
@@ -923,20 +940,20 @@ module omu_regs (
     point_x_x_d = point_x_x_q;
     point_y_y_d = point_y_y_q;
     point_z_z_d = point_z_z_q;
-    point_z_valid_d = point_z_valid_q & ~hw2reg_i.point_z.ready;
+    point_z_valid_d = point_z_valid_q & ~hw2reg_i.point_z.ready & ~push_abort;
     vox_xy_x_d = vox_xy_x_q;
     vox_xy_y_d = vox_xy_y_q;
     vox_z_z_d = vox_z_z_q;
     vox_z_hit_d = vox_z_hit_q;
-    vox_z_valid_d = vox_z_valid_q & ~hw2reg_i.vox_z.ready;
+    vox_z_valid_d = vox_z_valid_q & ~hw2reg_i.vox_z.ready & ~push_abort;
     query_xy_x_d = query_xy_x_q;
     query_xy_y_d = query_xy_y_q;
     query_z_z_d = query_z_z_q;
-    query_z_valid_d = query_z_valid_q & ~hw2reg_i.query_z.ready;
+    query_z_valid_d = query_z_valid_q & ~hw2reg_i.query_z.ready & ~push_abort;
     rb_sel_pe_d = rb_sel_pe_q;
     rb_sel_bank_d = rb_sel_bank_q;
     rb_row_row_d = rb_row_row_q;
-    rb_row_valid_d = rb_row_valid_q & ~hw2reg_i.rb_row.ready;
+    rb_row_valid_d = rb_row_valid_q & ~hw2reg_i.rb_row.ready & ~push_abort;
     if (reg_wreq) begin
       unique case (reg_waddr)
         omu_reg_pkg::CtrlOffset: begin  // CTRL
@@ -956,7 +973,15 @@ module omu_regs (
             err_overflow_clr = reg_wdata[2];
             err_axi_error_clr = reg_wdata[3];
             err_write_while_busy_clr = reg_wdata[4];
+            err_push_timeout_clr = reg_wdata[5];
           end
+        end
+        omu_reg_pkg::PushTimeoutOffset: begin  // PUSH_TIMEOUT
+          wr_hit = 1'b1;
+          if (reg_wstrb[0]) push_timeout_cycles_d[7:0] = reg_wdata[7:0];
+          if (reg_wstrb[1]) push_timeout_cycles_d[15:8] = reg_wdata[15:8];
+          if (reg_wstrb[2]) push_timeout_cycles_d[23:16] = reg_wdata[23:16];
+          if (reg_wstrb[3]) push_timeout_cycles_d[31:24] = reg_wdata[31:24];
         end
         omu_reg_pkg::ResScaleOffset: begin  // RES_SCALE
           wr_hit = 1'b1;
@@ -1102,10 +1127,11 @@ module omu_regs (
     err_overflow_d = (err_overflow_q & ~err_overflow_clr) | hw2reg_i.err.overflow_set;  // a set wins over a clear
     err_axi_error_d = (err_axi_error_q & ~err_axi_error_clr) | slverr;  // a set wins over a clear
     err_write_while_busy_d = (err_write_while_busy_q & ~err_write_while_busy_clr) | hw2reg_i.err.write_while_busy_set;  // a set wins over a clear
+    err_push_timeout_d = (err_push_timeout_q & ~err_push_timeout_clr) | push_abort;  // a set wins over a clear
   end
   // A write completes now, except an accepted push, which completes with its ready.
-  assign reg_wack = (reg_wreq && !wr_push) || push_done;
-  assign reg_werr = reg_wreq && !wr_hit;
+  assign reg_wack = (reg_wreq && !wr_push) || push_done || push_abort;
+  assign reg_werr = (reg_wreq && !wr_hit) || push_abort;
 
   // 64-bit reads: a _LO read captures the _HI word for the _HI read that follows.
   always_comb begin : p_snap
@@ -1133,6 +1159,8 @@ module omu_regs (
       err_overflow_q <= omu_reg_pkg::ErrOverflowResval;
       err_axi_error_q <= omu_reg_pkg::ErrAxiErrorResval;
       err_write_while_busy_q <= omu_reg_pkg::ErrWriteWhileBusyResval;
+      err_push_timeout_q <= omu_reg_pkg::ErrPushTimeoutResval;
+      push_timeout_cycles_q <= omu_reg_pkg::PushTimeoutCyclesResval;
       res_scale_value_q <= omu_reg_pkg::ResScaleValueResval;
       res_scale_qe_q <= 1'b0;
       origin_x_value_q <= omu_reg_pkg::OriginXValueResval;
@@ -1170,6 +1198,7 @@ module omu_regs (
       rb_sel_bank_q <= omu_reg_pkg::RbSelBankResval;
       rb_row_row_q <= '0;
       rb_row_valid_q <= 1'b0;
+      push_wait_q <= '0;
       snap_q <= '0;
       snap_addr_q <= '0;
       snap_valid_q <= 1'b0;
@@ -1183,6 +1212,8 @@ module omu_regs (
       err_overflow_q <= err_overflow_d;
       err_axi_error_q <= err_axi_error_d;
       err_write_while_busy_q <= err_write_while_busy_d;
+      err_push_timeout_q <= err_push_timeout_d;
+      push_timeout_cycles_q <= push_timeout_cycles_d;
       res_scale_value_q <= res_scale_value_d;
       res_scale_qe_q <= res_scale_qe_d;
       origin_x_value_q <= origin_x_value_d;
@@ -1220,6 +1251,7 @@ module omu_regs (
       rb_sel_bank_q <= rb_sel_bank_d;
       rb_row_row_q <= rb_row_row_d;
       rb_row_valid_q <= rb_row_valid_d;
+      push_wait_q <= push_wait_d;
       snap_q <= snap_d;
       snap_addr_q <= snap_addr_d;
       snap_valid_q <= snap_valid_d;
@@ -1235,6 +1267,7 @@ module omu_regs (
     reg2hw_o.ctrl.end_scan = ctrl_end_scan_q;
     reg2hw_o.ctrl.begin_scan = ctrl_begin_scan_q;
     reg2hw_o.ctrl.soft_reset = ctrl_soft_reset_q;
+    reg2hw_o.err.push_timeout = err_push_timeout_q;
     reg2hw_o.err.write_while_busy = err_write_while_busy_q;
     reg2hw_o.err.axi_error = err_axi_error_q;
     reg2hw_o.err.overflow = err_overflow_q;
@@ -1285,18 +1318,20 @@ module omu_regs (
   // The B slot stays busy while a push waits, so no write arrives then.
   `OMU_ASSERT(NoWriteWhilePush_A, !(reg_wreq && push_pending))
   `OMU_ASSERT(OnePushPending_A, $onehot0({point_z_valid_q, vox_z_valid_q, query_z_valid_q, rb_row_valid_q}))
-  // POINT_Z: valid and its data hold until ready.
-  `OMU_ASSERT(PointZHold_A, reg2hw_o.point_z.valid && !hw2reg_i.point_z.ready |=>
+  // POINT_Z: valid and its data hold until ready (or the push timeout drops it).
+  `OMU_ASSERT(PointZHold_A, reg2hw_o.point_z.valid && !hw2reg_i.point_z.ready && !push_abort |=>
               reg2hw_o.point_z.valid && $stable(reg2hw_o.point_z))
-  // VOX_Z: valid and its data hold until ready.
-  `OMU_ASSERT(VoxZHold_A, reg2hw_o.vox_z.valid && !hw2reg_i.vox_z.ready |=>
+  // VOX_Z: valid and its data hold until ready (or the push timeout drops it).
+  `OMU_ASSERT(VoxZHold_A, reg2hw_o.vox_z.valid && !hw2reg_i.vox_z.ready && !push_abort |=>
               reg2hw_o.vox_z.valid && $stable(reg2hw_o.vox_z))
-  // QUERY_Z: valid and its data hold until ready.
-  `OMU_ASSERT(QueryZHold_A, reg2hw_o.query_z.valid && !hw2reg_i.query_z.ready |=>
+  // QUERY_Z: valid and its data hold until ready (or the push timeout drops it).
+  `OMU_ASSERT(QueryZHold_A, reg2hw_o.query_z.valid && !hw2reg_i.query_z.ready && !push_abort |=>
               reg2hw_o.query_z.valid && $stable(reg2hw_o.query_z))
-  // RB_ROW: valid and its data hold until ready.
-  `OMU_ASSERT(RbRowHold_A, reg2hw_o.rb_row.valid && !hw2reg_i.rb_row.ready |=>
+  // RB_ROW: valid and its data hold until ready (or the push timeout drops it).
+  `OMU_ASSERT(RbRowHold_A, reg2hw_o.rb_row.valid && !hw2reg_i.rb_row.ready && !push_abort |=>
               reg2hw_o.rb_row.valid && $stable(reg2hw_o.rb_row))
+  // A push is dropped only after it waited, and the B it gets is SLVERR.
+  `OMU_ASSERT(PushAbortOnlyWhenPending_A, push_abort |-> push_pending && !push_done)
   // CTRL: command pulses last one cycle (writes are at least two cycles apart).
   `OMU_ASSERT(CtrlPulseOneCycle_A, (ctrl_soft_reset_q || ctrl_begin_scan_q || ctrl_end_scan_q || ctrl_clear_map_q) |=> !(ctrl_soft_reset_q || ctrl_begin_scan_q || ctrl_end_scan_q || ctrl_clear_map_q))
   `OMU_ASSERT(ResScaleQeOneCycle_A, res_scale_qe_q |=> !res_scale_qe_q)

@@ -358,6 +358,7 @@ struct Bench {
       for (unsigned i = 0; i < r.num_fields; ++i) {
         const auto& f = r.fields[i];
         if (f.access != Access::kRw && f.access != Access::kW1c) continue;
+        if (r.offset == regs::kPushTimeout) continue;  // used inside the register file, not in reg2hw
         ASSERT_GE(f.reg2hw_lsb, 0) << r.name << "." << f.name;
         EXPECT_EQ(get_bits(dut->reg2hw_o, static_cast<unsigned>(f.reg2hw_lsb), f.width),
                   model.stored(f))
@@ -572,7 +573,7 @@ TEST(Regs, W1cSetByHardwareClearedByWritingOne) {
   const auto& err = reg("ERR");
   for (unsigned i = 0; i < err.num_fields; ++i) {
     const auto& f = err.fields[i];
-    if (f.set_by_slverr) continue;
+    if (f.set_by_regfile) continue;
     const uint32_t bit = 1u << f.lsb;
     SCOPED_TRACE(f.name);
     EXPECT_EQ(tb.bus.read32(regs::kErr), 0u);
@@ -743,6 +744,64 @@ TEST(Regs, PushHoldsWriteResponseUntilReady) {
   EXPECT_FALSE(tb.dut.error()) << "an assertion fired";
 }
 
+// PUSH_TIMEOUT: a push that waits that many cycles for its ready is dropped, answered SLVERR
+// and flagged in ERR.push_timeout; the write channel is free again (a CTRL write goes through),
+// nothing reaches the hardware, and a later push with ready goes through as usual. 0: wait
+// forever. The reset value is 2^24.
+TEST(Regs, PushTimeoutDropsThePushAndAnswersSlverr) {
+  Bench tb(omu::tb::seed(11));
+  EXPECT_EQ(tb.expect_read(regs::kPushTimeout), regs::kPushTimeoutReset);
+  EXPECT_EQ(regs::kPushTimeoutReset, 1u << 24);
+  tb.hws.set_push_stall(omu::Gate::percent(100));
+  for (const uint32_t timeout : {1u, 2u, 37u}) {
+    SCOPED_TRACE(timeout);
+    tb.expect_write(regs::kPushTimeout, timeout);
+    for (const auto& r : regs::kRegisters) {
+      if (r.reg2hw_valid_lsb < 0) continue;
+      SCOPED_TRACE(r.name);
+      const size_t n0 = tb.hws.transfers.size();
+      tb.bus.start_write(r.offset, 0x40400000u);
+      uint64_t valid = 0;
+      while (tb.bus.write_busy() && valid < 1000) {
+        tb.bus.step();
+        valid += get_bits(tb.dut->reg2hw_o, r.reg2hw_valid_lsb, 1);
+      }
+      ASSERT_FALSE(tb.bus.write_busy()) << "no B";
+      EXPECT_EQ(tb.bus.write_resp(), AxiResp::kSlvErr);
+      EXPECT_EQ(valid, timeout) << "cycles the push was offered";
+      EXPECT_EQ(tb.hws.transfers.size(), n0) << "a timed-out push reached the hardware";
+      EXPECT_EQ(get_bits(tb.dut->reg2hw_o, r.reg2hw_valid_lsb, 1), 0u) << "valid still high";
+      tb.model.hw_set(field(reg("ERR"), "push_timeout"));
+      EXPECT_EQ(tb.expect_read(regs::kErr), regs::kErrPushTimeoutMask) << "not axi_error: its own flag";
+      // The channel is free: a CTRL write (a command pulse) answers at once.
+      tb.expect_write(regs::kCtrl, regs::kCtrlBeginScanMask);
+      tb.expect_write(regs::kErr, regs::kErrPushTimeoutMask);
+      EXPECT_EQ(tb.expect_read(regs::kErr), 0u);
+    }
+  }
+  // With the hardware ready, a push goes through as usual under a short timeout.
+  tb.hws.set_push_stall(omu::Gate::never());
+  const size_t n0 = tb.hws.transfers.size();
+  tb.bus.write32(regs::kPointZ, 0x40000000u);
+  EXPECT_EQ(tb.bus.last_resp(), AxiResp::kOkay);
+  EXPECT_EQ(tb.hws.transfers.size(), n0 + 1);
+  // 0: a push waits forever (here 3000 cycles), then goes through with its ready.
+  tb.expect_write(regs::kPushTimeout, 0);
+  tb.hws.set_push_stall(omu::Gate::percent(100));
+  tb.bus.start_write(regs::kPointZ, 0x40000001u);
+  for (int c = 0; c < 3000; ++c) tb.bus.step();
+  EXPECT_TRUE(tb.bus.write_busy());
+  tb.hws.force_ready = true;
+  for (int c = 0; c < 5 && tb.bus.write_busy(); ++c) tb.bus.step();
+  tb.hws.force_ready = false;
+  EXPECT_FALSE(tb.bus.write_busy());
+  EXPECT_EQ(tb.bus.write_resp(), AxiResp::kOkay);
+  EXPECT_EQ(tb.hws.transfers.size(), n0 + 2);
+  EXPECT_EQ(tb.bus.read32(regs::kErr), 0u);
+  EXPECT_EQ(tb.bus.protocol_errors(), 0u) << tb.bus.first_protocol_error();
+  EXPECT_FALSE(tb.dut.error()) << "an assertion fired";
+}
+
 // ---------------------------------------------------------------------------------------------
 // Random traffic against the model, under master-side stall patterns
 // ---------------------------------------------------------------------------------------------
@@ -849,7 +908,7 @@ void run_traffic(Bench& tb, uint64_t seed, unsigned ops, omu::Gate push_stall) {
       tb.randomize_hw(rng);
     } else if (kind < 97) {  // the hardware sets an error flag
       const auto& f = err.fields[rng() % err.num_fields];
-      if (f.set_by_slverr) continue;
+      if (f.set_by_regfile) continue;
       tb.hws.request_set(f);
       tb.model.hw_set(f);
       tb.bus.idle(2);

@@ -381,6 +381,49 @@ TEST(Top, ConfigWriteWhileBusyTakesEffectAtOnce) {
   EXPECT_TRUE(mc.ok()) << mc.mismatches << " of " << mc.words << " words differ";
 }
 
+// A datapath that does not drain (here: one that drains slower than PUSH_TIMEOUT allows) cannot
+// hold the AXI write channel: a push that waits PUSH_TIMEOUT cycles is dropped and answered
+// SLVERR (the driver throws PushTimeoutError), ERR.push_timeout is set, and CTRL.soft_reset is
+// reachable at once and recovers: idle, an empty map, and new updates work. The dropped point is
+// not counted in POINTS_ACCEPTED.
+TEST(Top, StuckPushTimesOutAndSoftResetRecovers) {
+  TopHarness h(kRows);
+  omu::Driver& d = h.drv();
+  constexpr uint32_t kTimeout = 300;
+  d.set_push_timeout(kTimeout);
+  d.set_origin(0.05f, 0.05f, 0.05f);
+  // Rays of ~2000 voxels each: the PEs need ~30 k cycles per ray, the command FIFO fills.
+  uint64_t accepted = 0;
+  bool timed_out = false;
+  for (int i = 0; i < 4 * int(d.info().cmd_fifo_depth) + 8 && !timed_out; ++i) {
+    try {
+      d.push_point(400.0f, 0.05f + 0.2f * float(i % 7), 0.05f);
+      ++accepted;
+    } catch (const omu::PushTimeoutError& e) {
+      timed_out = true;
+      std::printf("[omu] push %d: %s\n", i, e.what());
+    }
+  }
+  ASSERT_TRUE(timed_out) << "no push waited " << kTimeout << " cycles";
+  EXPECT_TRUE(d.errors().push_timeout());
+  EXPECT_TRUE(d.busy());
+  // The write channel is free: soft reset goes through while the datapath is still busy.
+  d.soft_reset();
+  d.wait_idle(1000);
+  EXPECT_TRUE(d.idle());
+  const auto c = d.counters();
+  EXPECT_EQ(c.points_accepted, accepted) << "the dropped point was counted";
+  const omu::TreeStats st = d.walk_map();
+  EXPECT_EQ(st.leaves, 0u) << "soft reset empties the map";
+  d.clear_errors();
+  EXPECT_EQ(d.errors().raw, 0u);
+  // Back to normal: an update lands, and pushes wait as long as they need under the reset value.
+  d.set_push_timeout(omu::regs::kPushTimeoutReset);
+  d.voxel_update(Key{33000, 33000, 33000}, true);
+  EXPECT_EQ(d.query(Key{33000, 33000, 33000}).status, omu::kTagOccupied);
+  EXPECT_EQ(d.errors().raw, 0u);
+}
+
 // ---------------------------------------------------------------------------------------------
 // STATUS against the register map (docs/registers.md): STATUS.idle is "not busy and no scan
 // open", STATUS.busy is the datapath alone, CTRL.soft_reset aborts an open scan.

@@ -24,6 +24,7 @@ bool HwErrors::point_range() const { return raw & r::kErrPointRangeMask; }
 bool HwErrors::overflow() const { return raw & r::kErrOverflowMask; }
 bool HwErrors::axi_error() const { return raw & r::kErrAxiErrorMask; }
 bool HwErrors::write_while_busy() const { return raw & r::kErrWriteWhileBusyMask; }
+bool HwErrors::push_timeout() const { return raw & r::kErrPushTimeoutMask; }
 std::string HwErrors::to_string() const {
   std::string s;
   auto add = [&](bool b, const char* n) {
@@ -36,6 +37,7 @@ std::string HwErrors::to_string() const {
   add(overflow(), "overflow");
   add(axi_error(), "axi_error");
   add(write_while_busy(), "write_while_busy");
+  add(push_timeout(), "push_timeout");
   return s.empty() ? "none" : s;
 }
 
@@ -80,6 +82,22 @@ void Driver::wr(uint32_t addr, uint32_t data, const char* what) {
     throw DriverError(std::string("write of ") + what + " answered " + omu::to_string(bus_.last_resp()));
 }
 
+// A push (POINT_Z, VOX_Z, QUERY_Z, RB_ROW) holds its write response while the command FIFO is
+// full; one that waits PUSH_TIMEOUT cycles is dropped and answered SLVERR (ERR.push_timeout).
+void Driver::push(uint32_t addr, uint32_t data, const char* what) {
+  bus_.write32(addr, data);
+  if (bus_.last_resp() == AxiResp::kOkay) return;
+  const AxiResp resp = bus_.last_resp();
+  if (errors().push_timeout())
+    throw PushTimeoutError(std::string("write of ") + what + " timed out: it waited PUSH_TIMEOUT (" +
+                           std::to_string(rd(r::kPushTimeout, "PUSH_TIMEOUT")) +
+                           ") cycles for room in the command FIFO and was dropped; the datapath is not "
+                           "draining. Driver::soft_reset() recovers (the map is cleared)");
+  throw DriverError(std::string("write of ") + what + " answered " + omu::to_string(resp));
+}
+
+void Driver::set_push_timeout(uint32_t cycles) { wr(r::kPushTimeout, cycles, "PUSH_TIMEOUT"); }
+
 void Driver::configure(const MapConfig& cfg) {
   if (!(cfg.resolution > 0))
     throw DriverError("resolution must be > 0, got " + std::to_string(cfg.resolution));
@@ -107,7 +125,7 @@ void Driver::set_origin(float x, float y, float z) {
 void Driver::push_point(float x, float y, float z) {
   wr(r::kPointX, fbits(x), "POINT_X");
   wr(r::kPointY, fbits(y), "POINT_Y");
-  wr(r::kPointZ, fbits(z), "POINT_Z");
+  push(r::kPointZ, fbits(z), "POINT_Z");
 }
 
 void Driver::insert_scan(const std::vector<std::array<float, 3>>& points, const std::array<float, 3>& origin) {
@@ -122,12 +140,12 @@ void Driver::insert_scan(const std::vector<std::array<float, 3>>& points, const 
 
 void Driver::voxel_update(const Key& k, bool hit) {
   wr(r::kVoxXy, uint32_t(k.x) | uint32_t(k.y) << 16, "VOX_XY");
-  wr(r::kVoxZ, uint32_t(k.z) | (hit ? 1u << r::kVoxZHitShift : 0u), "VOX_Z");
+  push(r::kVoxZ, uint32_t(k.z) | (hit ? 1u << r::kVoxZHitShift : 0u), "VOX_Z");
 }
 
 QueryResult Driver::query(const Key& k) {
   wr(r::kQueryXy, uint32_t(k.x) | uint32_t(k.y) << 16, "QUERY_XY");
-  wr(r::kQueryZ, k.z, "QUERY_Z");
+  push(r::kQueryZ, k.z, "QUERY_Z");
   for (uint64_t i = 0; i < 10000000; ++i) {
     const uint32_t v = rd(r::kQueryResult, "QUERY_RESULT");
     if (v & r::kQueryResultDoneMask) {
@@ -157,7 +175,7 @@ Key Driver::point_key(float x, float y, float z) const {
 
 uint64_t Driver::read_word(unsigned pe, uint32_t row, unsigned bank) {
   wr(r::kRbSel, (pe << r::kRbSelPeShift) | (bank << r::kRbSelBankShift), "RB_SEL");
-  wr(r::kRbRow, row, "RB_ROW");
+  push(r::kRbRow, row, "RB_ROW");
   for (uint64_t i = 0; i < 10000000; ++i) {
     if (rd(r::kStatus, "STATUS") & r::kStatusRbDoneMask) {
       const uint64_t lo = rd(r::kRbDataLo, "RB_DATA_LO");

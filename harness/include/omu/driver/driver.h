@@ -27,6 +27,12 @@ class DriverError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+// A push waited PUSH_TIMEOUT cycles for room in the command FIFO and was dropped (ERR.push_timeout):
+// the datapath is not draining. Driver::soft_reset() recovers.
+class PushTimeoutError : public DriverError {
+ public:
+  using DriverError::DriverError;
+};
 
 struct HwInfo {
   uint32_t version = 0;       // major << 16 | minor << 8 | patch
@@ -62,6 +68,7 @@ struct HwErrors {
   bool overflow() const;
   bool axi_error() const;
   bool write_while_busy() const;
+  bool push_timeout() const;
   std::string to_string() const;
 };
 
@@ -80,7 +87,8 @@ class Driver {
   void set_origin(float x, float y, float z);
 
   // One point (world frame, metres): POINT_X, POINT_Y, then POINT_Z pushes it. Blocks (the
-  // AXI write is held) while the command FIFO is full.
+  // AXI write is held) while the command FIFO is full, at most PUSH_TIMEOUT cycles: then the
+  // point is dropped and PushTimeoutError thrown (as by every push: VOX_Z, QUERY_Z, RB_ROW).
   void push_point(float x, float y, float z);
   // A scan: origin, then every point; CTRL.begin_scan / end_scan around it.
   void insert_scan(const std::vector<std::array<float, 3>>& points, const std::array<float, 3>& origin);
@@ -109,7 +117,12 @@ class Driver {
   void clear_errors(uint32_t mask = 0xffffffffu);
 
   void clear_map();
+  // CTRL.soft_reset: aborts everything in flight and clears the map (docs/registers.md). The
+  // recovery from a datapath that does not drain: wait_idle() throws after its polls, a push
+  // throws PushTimeoutError after PUSH_TIMEOUT cycles, and the write channel is free for this.
   void soft_reset();
+  // PUSH_TIMEOUT: the longest a push may hold the write channel (cycles; 0: forever).
+  void set_push_timeout(uint32_t cycles);
 
   // Walks the whole map through the readback window (OctoMap's node counts, leaves).
   TreeStats walk_map(const std::function<void(const Leaf&)>& on_leaf = {});
@@ -120,6 +133,7 @@ class Driver {
   uint32_t rd(uint32_t addr, const char* what);
   uint64_t rd64(uint32_t addr, const char* what);
   void wr(uint32_t addr, uint32_t data, const char* what);
+  void push(uint32_t addr, uint32_t data, const char* what);  // PushTimeoutError on a timed-out push
 
   AxiLiteBus& bus_;
   HwInfo info_;

@@ -145,6 +145,16 @@ inline constexpr uint32_t kErrAxiErrorMask = 0x00000008;
 inline constexpr unsigned kErrWriteWhileBusyShift = 4;
 inline constexpr unsigned kErrWriteWhileBusyWidth = 1;
 inline constexpr uint32_t kErrWriteWhileBusyMask = 0x00000010;
+inline constexpr unsigned kErrPushTimeoutShift = 5;
+inline constexpr unsigned kErrPushTimeoutWidth = 1;
+inline constexpr uint32_t kErrPushTimeoutMask = 0x00000020;
+
+// PUSH_TIMEOUT (0x02c, rw): Longest wait of a push for room in the command FIFO. A push holds its write response while the FIFO is full; one that waits this many cycles is dropped, answered SLVERR and flagged in ERR.push_timeout, so the write channel (and CTRL.soft_reset) is never blocked for longer. The reset value, 2^24 cycles (16.8 ms at 1 GHz), is above any wait of a working datapath: a push waits at most for the ray at the head of the FIFO to be cast, and the longest ray (corner to corner, 196,606 voxels) into one PE at its slowest takes a few million cycles.
+inline constexpr uint32_t kPushTimeout = 0x02c;
+inline constexpr uint32_t kPushTimeoutReset = 0x01000000;
+inline constexpr unsigned kPushTimeoutCyclesShift = 0;
+inline constexpr unsigned kPushTimeoutCyclesWidth = 32;
+inline constexpr uint32_t kPushTimeoutCyclesMask = 0xffffffff;
 
 // RES_SCALE (0x040, rw): Inverse map resolution, float32 bits: key = floor(coordinate * RES_SCALE) + 32768.
 inline constexpr uint32_t kResScale = 0x040;
@@ -476,7 +486,7 @@ struct FieldInfo {
   int reg2hw_lsb;        // position in reg2hw_t (group members: in their push register's member)
   int hw2reg_lsb;        // kRo: position of the value in hw2reg_t (element 0 of an array)
   int hw2reg_set_lsb;    // kW1c: position of <field>_set in hw2reg_t
-  bool set_by_slverr;    // kW1c set by the register file on SLVERR
+  bool set_by_regfile;   // kW1c set by the register file itself (SLVERR, push timeout), no _set input
 };
 
 struct RegInfo {
@@ -495,7 +505,7 @@ struct RegInfo {
   const char* group_of;   // rw register sampled by this push register (nullptr if none)
 };
 
-inline constexpr unsigned kReg2hwBits = 494;  // $bits(omu_reg_pkg::reg2hw_t)
+inline constexpr unsigned kReg2hwBits = 495;  // $bits(omu_reg_pkg::reg2hw_t)
 inline constexpr unsigned kHw2regBits = 4632;  // $bits(omu_reg_pkg::hw2reg_t)
 
 inline constexpr FieldInfo kIdFields[] = {
@@ -524,10 +534,10 @@ inline constexpr FieldInfo kRootFields[] = {
     {"root_lo", 16, 16, Access::kRo, 0x0, -1, 4544, -1, false},
 };
 inline constexpr FieldInfo kCtrlFields[] = {
-    {"soft_reset", 0, 1, Access::kWoPulse, 0x0, 490, -1, -1, false},
-    {"begin_scan", 1, 1, Access::kWoPulse, 0x0, 491, -1, -1, false},
-    {"end_scan", 2, 1, Access::kWoPulse, 0x0, 492, -1, -1, false},
-    {"clear_map", 3, 1, Access::kWoPulse, 0x0, 493, -1, -1, false},
+    {"soft_reset", 0, 1, Access::kWoPulse, 0x0, 491, -1, -1, false},
+    {"begin_scan", 1, 1, Access::kWoPulse, 0x0, 492, -1, -1, false},
+    {"end_scan", 2, 1, Access::kWoPulse, 0x0, 493, -1, -1, false},
+    {"clear_map", 3, 1, Access::kWoPulse, 0x0, 494, -1, -1, false},
 };
 inline constexpr FieldInfo kStatusFields[] = {
     {"busy", 0, 1, Access::kRo, 0x0, -1, 4512, -1, false},
@@ -545,6 +555,10 @@ inline constexpr FieldInfo kErrFields[] = {
     {"overflow", 2, 1, Access::kW1c, 0x0, 487, -1, 4510, false},
     {"axi_error", 3, 1, Access::kW1c, 0x0, 488, -1, -1, true},
     {"write_while_busy", 4, 1, Access::kW1c, 0x0, 489, -1, 4511, false},
+    {"push_timeout", 5, 1, Access::kW1c, 0x0, 490, -1, -1, true},
+};
+inline constexpr FieldInfo kPushTimeoutFields[] = {
+    {"cycles", 0, 32, Access::kRw, 0x1000000, -1, -1, -1, false},
 };
 inline constexpr FieldInfo kResScaleFields[] = {
     {"value", 0, 32, Access::kRw, 0x40a00000, 453, -1, -1, false},
@@ -670,7 +684,8 @@ inline constexpr RegInfo kRegisters[] = {
     {"ROOT", 0x014, 32, 1, 4, false, kRootFields, 3, -1, -1, -1, 0, nullptr},
     {"CTRL", 0x020, 32, 1, 4, true, kCtrlFields, 4, -1, -1, -1, 0, nullptr},
     {"STATUS", 0x024, 32, 1, 4, false, kStatusFields, 8, -1, -1, -1, 0, nullptr},
-    {"ERR", 0x028, 32, 1, 4, true, kErrFields, 5, -1, -1, -1, 0, nullptr},
+    {"ERR", 0x028, 32, 1, 4, true, kErrFields, 6, -1, -1, -1, 0, nullptr},
+    {"PUSH_TIMEOUT", 0x02c, 32, 1, 4, true, kPushTimeoutFields, 1, -1, -1, -1, 0, nullptr},
     {"RES_SCALE", 0x040, 32, 1, 4, true, kResScaleFields, 1, -1, 452, -1, 0, nullptr},
     {"ORIGIN_X", 0x044, 32, 1, 4, true, kOriginXFields, 1, -1, 419, -1, 0, nullptr},
     {"ORIGIN_Y", 0x048, 32, 1, 4, true, kOriginYFields, 1, -1, 386, -1, 0, nullptr},
