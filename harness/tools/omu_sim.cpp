@@ -604,29 +604,9 @@ bool export_map(const Options& o, const omu::MapConfig& cfg, const Workload& w, 
   }
   if (mirror.has_insert_ray_tree() && !d.stopped) {
     progress.message("comparing with OctoMap's own insertRay per point");
-    const omu::InsertRayCheck ic = omu::check_insert_ray(mirror, leaves, r.nodes);
-    r.ir_done = ic.done;
-    r.ir_not_done = ic.not_done_reason;
-    r.ir_ok = ic.ok();
-    r.ir_rays_compared = ic.rays.compared;
-    r.ir_differing_rays = ic.rays.differing;
-    r.ir_order_ties = ic.rays.order_ties;
-    r.ir_guard_ties = ic.rays.guard_ties;
-    r.ir_exact_ties = ic.rays.exact_ties;
-    r.ir_unexplained_rays = ic.rays.unexplained;
-    r.ir_too_long = ic.rays.too_long;
-    r.ir_differing_keys = ic.differing_keys;
-    r.ir_differing_rate = ic.differing_rate();
-    r.ir_cap = ic.max_rate;
-    r.ir_differences = ic.differences;
-    r.ir_explained = ic.explained_differences;
-    r.ir_unexplained = ic.unexplained_differences;
-    r.ir_nodes = ic.ref_nodes;
-    r.ir_leaves = ic.ref_leaves;
-    for (const omu::DifferingRay& dr : ic.rays.listed) r.ir_rays.push_back(omu::to_string(dr));
-    r.ir_notes = ic.notes;
+    r.insert_ray = omu::check_insert_ray(mirror, leaves, r.nodes);
   } else if (o.check != "none") {
-    r.ir_not_done = w.scans.empty() ? "no rays (--updates)" : "the run was stopped early";
+    r.insert_ray_not_run = w.scans.empty() ? "no rays (--updates)" : "the run was stopped early";
   }
   const auto hw_tree = omu::leaves_to_octree(leaves, o.res, cfg.params);
   try {
@@ -695,11 +675,13 @@ void fill_figures(const Options& o, const Workload& w, const omu::HwCounters& ac
 void decide_result(omu::SimReport& r) {
   std::vector<std::string> fails;
   if (r.mismatches) fails.push_back(fmt::format("{} mismatches against OctoMap", r.mismatches));
-  if (r.ir_done && !r.ir_ok)
+  if (r.insert_ray && r.insert_ray->done && !r.insert_ray->ok()) {
+    const omu::InsertRayCheck& c = *r.insert_ray;
     fails.push_back(fmt::format("OctoMap's own insertRay: {} unexplained rays, {} unexplained map differences, {} "
                                 "differing rays ({:.4f} %, cap {:.2f} %)",
-                                r.ir_unexplained_rays, r.ir_unexplained, r.ir_differing_rays,
-                                100.0 * r.ir_differing_rate, 100.0 * r.ir_cap));
+                                c.rays.unexplained, c.unexplained_differences, c.rays.differing,
+                                100.0 * c.differing_rate(), 100.0 * c.max_rate));
+  }
   if (r.refused)
     fails.push_back(fmt::format("{} updates refused: a PE memory is full (PE_ROWS_HWM reached {} rows); rebuild with "
                                 "more rows: cmake -DOMU_SIM_ROWS=<N>",

@@ -99,19 +99,22 @@ std::string format_text(const SimReport& r) {
   } else {
     line("check", "none (--check none)");
   }
-  if (r.ir_done) {
+  if (r.insert_ray && r.insert_ray->done) {
+    const InsertRayCheck& c = *r.insert_ray;
     line("vs insertRay",
          fmt::format("{}: OctoMap's own insertRay per point (quantised parameters): {} of {} rays differ ({:.4f} %, "
                      "cap {:.2f} %): {} axis-order / {} end-guard near-ties ({} exact ties), {} unexplained; map: {} "
                      "differing regions, {} on keys of those rays, {} unexplained",
-                     r.ir_ok ? "MATCH" : "MISMATCH", r.ir_differing_rays, r.ir_rays_compared,
-                     100.0 * r.ir_differing_rate, 100.0 * r.ir_cap, r.ir_order_ties, r.ir_guard_ties, r.ir_exact_ties,
-                     r.ir_unexplained_rays, r.ir_differences, r.ir_explained, r.ir_unexplained));
-    for (size_t i = 0; i < r.ir_rays.size() && i < 5; ++i) line("", r.ir_rays[i]);
-    if (r.ir_rays.size() > 5) line("", fmt::format("... {} more in the JSON report (octomap_insert_ray.differing_rays_listed)", r.ir_rays.size() - 5));
-    for (const std::string& n : r.ir_notes) line("", n);
+                     c.ok() ? "MATCH" : "MISMATCH", c.rays.differing, c.rays.compared, 100.0 * c.differing_rate(),
+                     100.0 * c.max_rate, c.rays.order_ties, c.rays.guard_ties, c.rays.exact_ties, c.rays.unexplained,
+                     c.differences, c.explained_differences, c.unexplained_differences));
+    for (size_t i = 0; i < c.rays.listed.size() && i < 5; ++i) line("", to_string(c.rays.listed[i]));
+    if (c.rays.listed.size() > 5)
+      line("", fmt::format("... {} more in the JSON report (octomap_insert_ray.differing_rays_listed)",
+                           c.rays.listed.size() - 5));
+    for (const std::string& n : c.notes) line("", n);
   } else if (r.checked) {
-    line("vs insertRay", "not compared: " + r.ir_not_done);
+    line("vs insertRay", "not compared: " + (r.insert_ray ? r.insert_ray->not_done_reason : r.insert_ray_not_run));
   }
   if (r.own_done) {
     s += "  vs OctoMap's own ray casting (computeRayKeys, float defaults; informational, not part of the check):\n";
@@ -206,26 +209,29 @@ std::string format_json(const SimReport& r) {
   j["octomap_nodes"] = r.octomap_nodes;
   j["octomap_leaves"] = r.octomap_leaves;
   j["first_mismatches"] = r.first_mismatches;
-  if (r.ir_done) {
+  if (r.insert_ray && r.insert_ray->done) {
+    const InsertRayCheck& c = *r.insert_ray;
     nlohmann::ordered_json o;
-    o["ok"] = r.ir_ok;
-    o["rays_compared"] = r.ir_rays_compared;
-    o["differing_rays"] = r.ir_differing_rays;
-    o["differing_ray_rate"] = num(r.ir_differing_rate);
-    o["differing_ray_cap"] = num(r.ir_cap);
-    o["order_near_ties"] = r.ir_order_ties;
-    o["guard_near_ties"] = r.ir_guard_ties;
-    o["exact_ties"] = r.ir_exact_ties;
-    o["unexplained_rays"] = r.ir_unexplained_rays;
-    o["too_long_rays"] = r.ir_too_long;
-    o["differing_keys"] = r.ir_differing_keys;
-    o["map_differences"] = r.ir_differences;
-    o["explained_differences"] = r.ir_explained;
-    o["unexplained_differences"] = r.ir_unexplained;
-    o["nodes"] = r.ir_nodes;
-    o["leaves"] = r.ir_leaves;
-    o["differing_rays_listed"] = r.ir_rays;
-    o["notes"] = r.ir_notes;
+    o["ok"] = c.ok();
+    o["rays_compared"] = c.rays.compared;
+    o["differing_rays"] = c.rays.differing;
+    o["differing_ray_rate"] = num(c.differing_rate());
+    o["differing_ray_cap"] = num(c.max_rate);
+    o["order_near_ties"] = c.rays.order_ties;
+    o["guard_near_ties"] = c.rays.guard_ties;
+    o["exact_ties"] = c.rays.exact_ties;
+    o["unexplained_rays"] = c.rays.unexplained;
+    o["too_long_rays"] = c.rays.too_long;
+    o["differing_keys"] = c.differing_keys;
+    o["map_differences"] = c.differences;
+    o["explained_differences"] = c.explained_differences;
+    o["unexplained_differences"] = c.unexplained_differences;
+    o["nodes"] = c.ref_nodes;
+    o["leaves"] = c.ref_leaves;
+    std::vector<std::string> listed;
+    for (const DifferingRay& d : c.rays.listed) listed.push_back(to_string(d));
+    o["differing_rays_listed"] = listed;
+    o["notes"] = c.notes;
     j["octomap_insert_ray"] = std::move(o);
   } else {
     j["octomap_insert_ray"] = nullptr;

@@ -6,8 +6,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "omu/check/sim_check.h"
 
 namespace omu {
 
@@ -71,16 +74,8 @@ struct SimReport {
 
   // OctoMap's own insertRay per point, quantised parameters (omu::check_insert_ray): part of the
   // check (every map difference must come from a near-tie ray, and near-tie rays stay under the cap).
-  bool ir_done = false;
-  std::string ir_not_done;              // why not (no scans, --check none, refused updates)
-  bool ir_ok = false;
-  uint64_t ir_rays_compared = 0, ir_differing_rays = 0, ir_order_ties = 0, ir_guard_ties = 0, ir_exact_ties = 0,
-           ir_unexplained_rays = 0, ir_too_long = 0, ir_differing_keys = 0;
-  double ir_differing_rate = 0, ir_cap = 0;  // differing rays / rays compared, and its cap (fractions)
-  uint64_t ir_differences = 0, ir_explained = 0, ir_unexplained = 0;  // differing map regions
-  uint64_t ir_nodes = 0, ir_leaves = 0;      // OctoMap's insertRay tree
-  std::vector<std::string> ir_rays;          // the differing rays (the first 1000)
-  std::vector<std::string> ir_notes;         // the first unexplained rays and regions
+  std::optional<InsertRayCheck> insert_ray;  // run (done, or not done with the reason)
+  std::string insert_ray_not_run;            // checked, but not run: why (no rays, stopped early)
 
   // Informational: OctoMap with its own ray casting (computeRayKeys) and float defaults.
   bool own_done = false;
