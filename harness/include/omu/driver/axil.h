@@ -222,8 +222,9 @@ class VerilatedAxiLite : public AxiLiteBus {
     drive(m.s_axil_rready, rready);
     // 2. Other ports.
     if (hook_) hook_();
-    // 3. Sample the handshakes before the edge.
-    dut_.eval();
+    // 3. Sample the handshakes before the edge (a model whose outputs are all flops already
+    //    shows them: Dut::registered_outputs()).
+    if (!dut_.registered_outputs()) dut_.eval();
     const bool aw_fire = awv && m.s_axil_awready;
     const bool w_fire = wv && m.s_axil_wready;
     const bool ar_fire = arv && m.s_axil_arready;

@@ -67,10 +67,21 @@ class Dut {
   // Settle combinational logic with the current inputs.
   void eval() { model_->eval(); }
 
+  // Every output of the model is a flip-flop (no combinational path from an input to an
+  // output): then the eval before the rising edge is skipped unless tracing. The edge's own
+  // eval settles the new inputs first (Verilator's input-combinational region) before the
+  // flops sample, and no output changes with the inputs, so every cycle, output and
+  // assertion is the same; one eval fewer per cycle. omu::SimSession sets it for omu_top
+  // (its outputs are omu_axil_slave's flops: Regs.NoCombinationalPathFromInputsToOutputs).
+  void set_registered_outputs(bool on) { registered_outputs_ = on; }
+  bool registered_outputs() const { return registered_outputs_; }
+
   // One clock cycle: inputs are sampled at the rising edge.
   void tick() {
-    model_->eval();
-    dump();
+    if (!registered_outputs_ || tracing()) {
+      model_->eval();
+      dump();
+    }
     model_->clk_i = 1;
     model_->eval();
     ++cycle_;
@@ -126,6 +137,7 @@ class Dut {
 
  private:
   static constexpr uint64_t kHalfPeriod = 5;  // 10 time units per cycle
+  bool registered_outputs_ = false;
 
   static bool trace_requested() {
     const char* v = std::getenv("OMU_TRACE");

@@ -61,6 +61,8 @@ class SimSession {
   SimSession(unsigned rows, const MapConfig& cfg = {}, AxiLiteTiming timing = {}, uint64_t seed = 1,
              std::string name = run_defaults().name)
       : dut_(std::move(name)), bus_(dut_, kAddrBits, timing, seed), mirror_(rows, cfg) {
+    // omu_top's outputs are all flops of its AXI4-Lite slave: one eval per edge suffices.
+    dut_.set_registered_outputs(true);
     dut_.reset();
     drv_ = std::make_unique<Driver>(bus_);
     drv_->configure(cfg);
