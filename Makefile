@@ -11,6 +11,9 @@
 #   make export-filelist   the RTL file list for another tool (docs/integration.md)
 #   make bench   benchmarks on the paper's environments (long; never part of make test):
 #                writes docs/performance.md and docs/perf/*.png (scripts/bench.sh)
+#   make soak    the soak: 10^8 voxel updates each through omu_pe, omu_core and omu_top against
+#                the models and OctoMap (hours; never part of make test, which runs a slice):
+#                writes BUILD/soak/report.txt (scripts/soak.sh, docs/verification.md)
 #   make clean   remove build/
 
 BUILD   ?= build
@@ -49,7 +52,7 @@ FILELIST_OUT ?= $(BUILD)/omu_$(FILELIST_SRAM).$(if $(filter tcl-vivado,$(FILELIS
 VERILATOR ?= verilator
 LINT_FLAGS := --lint-only -Wall --assert lint/omu.vlt -f rtl/omu.f
 
-.PHONY: all build deps test lint synth formal export-filelist bench clean
+.PHONY: all build deps test lint synth formal export-filelist bench soak clean
 
 all: build
 
@@ -94,6 +97,9 @@ export-filelist:
 
 bench: $(BUILD)/CMakeCache.txt
 	scripts/bench.sh $(BUILD)
+
+soak: $(BUILD)/CMakeCache.txt
+	scripts/soak.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD)

@@ -1,0 +1,17 @@
+# Copyright 2026 The OMU Authors
+# SPDX-License-Identifier: Apache-2.0
+#
+# The soak (make soak, scripts/soak.sh): voxel updates by the million through omu_pe, omu_core
+# and omu_top against the bit-exact models and OctoMap (soak.h). Under ctest each runs a slice
+# (its default size, label soak-slice); OMU_SOAK_UPDATES sizes a full run.
+set_property(DIRECTORY APPEND PROPERTY LABELS soak-slice)
+
+# One PE with 2048 rows (the paper has 4096): the floods of the memory-full episodes fill it
+# within a few hundred uniform keys.
+omu_add_tb(test_soak_pe TOP omu_pe
+  SOURCES test_soak_pe.cpp soak.cpp
+  PARAMS Rows=2048
+  ARGS ${CMAKE_SOURCE_DIR}/verif/pe/omu_pe_bind.sv
+  LIBS omu_model omu_ref
+  TIMEOUT 300)
+target_include_directories(test_soak_pe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/verif/pe)
