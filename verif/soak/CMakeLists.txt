@@ -15,3 +15,12 @@ omu_add_tb(test_soak_pe TOP omu_pe
   LIBS omu_model omu_ref
   TIMEOUT 300)
 target_include_directories(test_soak_pe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/verif/pe)
+
+# omu_core with 1024 rows per PE.
+omu_add_tb(test_soak_core TOP omu_core
+  SOURCES test_soak_core.cpp soak.cpp
+  PARAMS Rows=1024
+  LIBS omu_model omu_ref
+  TIMEOUT 300)
+target_include_directories(test_soak_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/verif/core
+  ${CMAKE_SOURCE_DIR}/verif/pe)
