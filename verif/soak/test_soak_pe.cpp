@@ -94,7 +94,12 @@ class SoakPe {
       last_ = omu::ref::to_string(u.key) + (u.hit ? " hit" : " miss");
       if (r != omu::UpdateResult::kRefused) ref_->apply(u);
       if ((i & 4095) == 4095) pe_->accepts().clear();
-      if (flood_ && (i & 8191) == 8191 && pe_->model().overflow()) pe_->pulse_err_clear();
+      if (flood_ && (i & 8191) == 8191 && pe_->model().overflow()) {
+        // The pulse acts at once, the update just accepted later: drain first, so the model
+        // (which has applied it) and the PE clear the same flag.
+        pe_->drain();
+        pe_->pulse_err_clear();
+      }
       if ((i & 255) == 0 && !query(stream_->query_key(), i)) return false;
       if ((i + 1) % kCheckEvery == 0 && !full_check(i)) return false;
       run.add_updates(1, ep_);
