@@ -24,3 +24,11 @@ omu_add_tb(test_soak_core TOP omu_core
   TIMEOUT 300)
 target_include_directories(test_soak_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/verif/core
   ${CMAKE_SOURCE_DIR}/verif/pe)
+
+# omu_top with 512 rows per PE, through the driver over AXI4-Lite only.
+omu_add_tb(test_soak_top TOP omu_top
+  SOURCES test_soak_top.cpp soak.cpp
+  PARAMS Rows=512
+  LIBS omu_check omu_driver omu_model omu_ref
+  TIMEOUT 300)
+target_include_directories(test_soak_top PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/verif/top)
