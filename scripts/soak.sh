@@ -11,6 +11,9 @@
 #   SOAK_PE_UPDATES     updates through omu_pe   (default 1e8)
 #   SOAK_CORE_UPDATES   updates through omu_core (default 1e8)
 #   SOAK_TOP_UPDATES    updates through omu_top  (default 1e8; ~17 simulated cycles each)
+#   SOAK_PE_SECONDS, SOAK_CORE_SECONDS, SOAK_TOP_SECONDS
+#                       a wall-time budget per level (default none): the level ends with the
+#                       episode in which it runs out, and its result line says so
 #   OMU_SEED            one seed for every level (default: a fresh seed per level, printed)
 #   SOAK_PARALLEL=1     run the levels at the same time instead of one after the other
 #   SOAK_NICE           nice level of the runs (default 10)
@@ -33,6 +36,11 @@ NICE=${SOAK_NICE:-10}
 REPORT=$OUT/report.txt
 mkdir -p "$OUT"
 
+declare -A SECONDS_BUDGET=(
+  [pe]=${SOAK_PE_SECONDS:-0}
+  [core]=${SOAK_CORE_SECONDS:-0}
+  [top]=${SOAK_TOP_SECONDS:-0}
+)
 declare -A UPDATES=(
   [pe]=${SOAK_PE_UPDATES:-1e8}
   [core]=${SOAK_CORE_UPDATES:-1e8}
@@ -47,14 +55,14 @@ if [ -z "${SOAK_NO_BUILD:-}" ]; then
 fi
 
 run_level() {
-  local level=$1 n=${UPDATES[$1]} seed exe log start end t0 t1 rc result
+  local level=$1 n=${UPDATES[$1]} budget=${SECONDS_BUDGET[$1]} seed exe log start end t0 t1 rc result
   exe=$BUILD/verif/soak/test_soak_$level
   log=$OUT/$level.log
   seed=${OMU_SEED:-$(od -An -N4 -tu4 /dev/urandom | tr -d ' ')}
   start=$(date -u +%FT%TZ)
   t0=$(date +%s)
-  echo "soak: omu_$level, $n updates, seed $seed, log $log"
-  OMU_SEED=$seed OMU_SOAK_UPDATES=$n nice -n "$NICE" "$exe" >"$log" 2>&1
+  echo "soak: omu_$level, $n updates, time budget ${budget}s, seed $seed, log $log"
+  OMU_SEED=$seed OMU_SOAK_UPDATES=$n OMU_SOAK_SECONDS=$budget nice -n "$NICE" "$exe" >"$log" 2>&1
   rc=$?
   t1=$(date +%s)
   end=$(date -u +%FT%TZ)
@@ -62,7 +70,7 @@ run_level() {
   [ -n "$result" ] || result="(no result line: see $log)"
   {
     echo "level    omu_$level"
-    echo "command  OMU_SEED=$seed OMU_SOAK_UPDATES=$n nice -n $NICE $exe"
+    echo "command  OMU_SEED=$seed OMU_SOAK_UPDATES=$n OMU_SOAK_SECONDS=$budget nice -n $NICE $exe"
     echo "seed     $seed"
     echo "start    $start"
     echo "end      $end"

@@ -289,14 +289,18 @@ std::string compare_query(const QueryResult& q, const ref::RefQuery& r) {
 Run::Run(std::string level, uint64_t target, uint64_t seed, unsigned rows)
     : level_(std::move(level)), target_(target), seed_(seed), rows_(rows), t0_(std::chrono::steady_clock::now()),
       last_(t0_) {
-  std::printf("[soak] %s start: target %llu updates, seed %llu, Rows %u, first episode %llu\n", level_.c_str(),
-              (unsigned long long)target_, (unsigned long long)seed_, rows_, (unsigned long long)first_episode());
+  budget_s_ = env_u64("OMU_SOAK_SECONDS", 0);
+  std::printf("[soak] %s start: target %llu updates, seed %llu, Rows %u, first episode %llu, time budget %llu s\n",
+              level_.c_str(), (unsigned long long)target_, (unsigned long long)seed_, rows_,
+              (unsigned long long)first_episode(), (unsigned long long)budget_s_);
   std::fflush(stdout);
 }
 
 double Run::seconds() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
 }
+
+bool Run::more() const { return updates_ < target_ && (budget_s_ == 0 || seconds() < double(budget_s_)); }
 
 void Run::add_updates(uint64_t n, uint64_t episode) {
   updates_ += n;
@@ -315,9 +319,12 @@ void Run::add_updates(uint64_t n, uint64_t episode) {
 
 void Run::finish(bool pass, uint64_t episodes, const std::string& extra) {
   const double t = seconds();
-  std::printf("[soak] %s result: %s updates %llu episodes %llu seed %llu wall_s %.1f updates_per_s %.0f rows %u %s\n",
-              level_.c_str(), pass ? "PASS" : "FAIL", (unsigned long long)updates_, (unsigned long long)episodes,
-              (unsigned long long)seed_, t, double(updates_) / (t > 0 ? t : 1), rows_, extra.c_str());
+  std::printf(
+      "[soak] %s result: %s updates %llu episodes %llu seed %llu wall_s %.1f updates_per_s %.0f rows %u target %llu "
+      "time_budget_s %llu stopped_by_budget %d %s\n",
+      level_.c_str(), pass ? "PASS" : "FAIL", (unsigned long long)updates_, (unsigned long long)episodes,
+      (unsigned long long)seed_, t, double(updates_) / (t > 0 ? t : 1), rows_, (unsigned long long)target_,
+      (unsigned long long)budget_s_, updates_ < target_ ? 1 : 0, extra.c_str());
   std::fflush(stdout);
 }
 

@@ -38,6 +38,8 @@ uint64_t env_u64(const char* name, uint64_t fallback);
 uint64_t target_updates(uint64_t slice);
 // OMU_SOAK_EPISODE (default 0): the first episode of the run.
 uint64_t first_episode();
+// OMU_SOAK_SECONDS (default 0: none): a wall-time budget; the run ends with the episode in
+// which it runs out, and the result line says so (time_budget_s, stopped_by_budget).
 
 // The seed of episode `e` of a run with seed `seed` (splitmix64 of both).
 uint64_t mix(uint64_t seed, uint64_t e);
@@ -108,13 +110,15 @@ class Run {
   void add_updates(uint64_t n, uint64_t episode);
   uint64_t updates() const { return updates_; }
   uint64_t target() const { return target_; }
+  // True while the run should start another episode: below the target and inside the budget.
+  bool more() const;
   double seconds() const;
   // Printed once; `extra` is appended to the result line ("key value" pairs).
   void finish(bool pass, uint64_t episodes, const std::string& extra);
 
  private:
   std::string level_;
-  uint64_t target_, seed_, updates_ = 0, next_check_ = 4096;
+  uint64_t target_, seed_, updates_ = 0, next_check_ = 4096, budget_s_ = 0;
   unsigned rows_;
   std::chrono::steady_clock::time_point t0_, last_;
 };

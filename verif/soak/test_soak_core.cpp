@@ -193,7 +193,7 @@ TEST(SoakCore, UpdatesAgainstModelAndOctomap) {
   Totals tot;
   uint64_t ep = omu::soak::first_episode(), episodes = 0;
   bool ok = true;
-  while (ok && run.updates() < target) {
+  while (ok && run.more()) {
     SoakCore e(dut, ep, omu::soak::mix(seed, ep), tot);
     const uint64_t n = std::min(e.length(), target - run.updates());
     if (episodes < 3 || std::getenv("OMU_SOAK_VERBOSE")) std::printf("[soak] omu_core %s\n", e.describe().c_str());

@@ -186,7 +186,7 @@ TEST(SoakPe, UpdatesAgainstModelAndOctomap) {
   Totals tot;
   uint64_t ep = omu::soak::first_episode(), episodes = 0;
   bool ok = true;
-  while (ok && run.updates() < target) {
+  while (ok && run.more()) {
     SoakPe e(dut, ep, omu::soak::mix(seed, ep), tot);
     const uint64_t n = std::min(e.length(), target - run.updates());
     if (episodes < 3 || std::getenv("OMU_SOAK_VERBOSE")) std::printf("[soak] omu_pe %s\n", e.describe().c_str());

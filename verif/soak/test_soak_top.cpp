@@ -223,7 +223,7 @@ TEST(SoakTop, UpdatesAgainstModelAndOctomap) {
   bool ok = true;
   {
     TopHarness h(kRows, {}, omu::soak::mix(seed, ~0ull));
-    while (ok && run.updates() < target) {
+    while (ok && run.more()) {
       SoakTop e(h, ep, omu::soak::mix(seed, ep), tot);
       const uint64_t n = std::min(e.length(), target - run.updates());
       if (episodes < 3 || std::getenv("OMU_SOAK_VERBOSE"))
