@@ -217,7 +217,7 @@ TEST(SoakCore, UpdatesAgainstModelAndOctomap) {
                 (unsigned long long)tot.expands, (unsigned long long)tot.noops, (unsigned long long)tot.refused,
                 (unsigned long long)tot.episodes_full, (unsigned long long)tot.flood_episodes,
                 (unsigned long long)tot.clears);
-  if (run.updates() >= 50000) {
+  if (run.updates() >= 200000) {  // not in the slice, whose first episode may be all flood
     EXPECT_GT(tot.prunes, 0u);
     EXPECT_GT(tot.expands, 0u);
     EXPECT_GT(tot.refused, 0u);

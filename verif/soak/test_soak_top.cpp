@@ -250,7 +250,7 @@ TEST(SoakTop, UpdatesAgainstModelAndOctomap) {
                 (unsigned long long)tot.prunes, (unsigned long long)tot.expands, (unsigned long long)tot.refused,
                 (unsigned long long)tot.episodes_full, (unsigned long long)tot.flood_episodes,
                 (unsigned long long)tot.clears);
-  if (run.updates() >= 10000) {
+  if (run.updates() >= 100000) {  // not in the slice, whose first episode may be all flood
     EXPECT_GT(tot.prunes, 0u);
     EXPECT_GT(tot.expands, 0u);
     EXPECT_GT(tot.refused, 0u);
