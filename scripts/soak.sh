@@ -10,7 +10,7 @@
 #   SOAK_LEVELS         levels to run, in order (default "pe core top")
 #   SOAK_PE_UPDATES     updates through omu_pe   (default 1e8)
 #   SOAK_CORE_UPDATES   updates through omu_core (default 1e8)
-#   SOAK_TOP_UPDATES    updates through omu_top  (default 1e8; ~17 simulated cycles each)
+#   SOAK_TOP_UPDATES    updates through omu_top  (default 1e8)
 #   SOAK_PE_SECONDS, SOAK_CORE_SECONDS, SOAK_TOP_SECONDS
 #                       a wall-time budget per level (default none): the level ends with the
 #                       episode in which it runs out, and its result line says so
