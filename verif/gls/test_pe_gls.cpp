@@ -1,0 +1,305 @@
+// Copyright 2026 The OMU Authors
+// SPDX-License-Identifier: Apache-2.0
+//
+// Gate-level simulation of omu_pe: the RTL PE and the generic netlist of make synth's generic
+// flow (scripts/gls_netlist.sh) side by side in omu_pe_gls (verif/gls/omu_pe_gls.sv), on the
+// same inputs; every output compared at every rising edge inside the simulation (a difference
+// is an $error naming the cycle, the output and both values, and fails the test through
+// PeDriver's per-cycle error check). The driver talks to the netlist: its handshakes, its
+// responses, and at the end its counters, allocator and every node word against the
+// bit-exact PeModel.
+//
+// Stimulus (one seed, omu::tb::seed()): a window of the real-scan stream (the embedded
+// scan.dat, ray semantics at 0.2 m, the updates of its busiest first-level octant, the start
+// of the window drawn from the seed) under random source idles and sink stalls, with queries
+// and node-word readbacks mixed in, one OpClear and err_clear pulses; then sparse keys until
+// the memory is full (refused updates, overflow_o); then a soft reset (clr_i) in the middle of
+// an update and more updates.
+//
+// PlantedGateIsCaught: the same comparison on a netlist with one gate complemented
+// (scripts/gls_netlist.sh --plant, the net in verif/gls/CMakeLists.txt) must report a
+// difference.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "Vomu_pe_gls.h"
+#include "Vomu_pe_gls__Dpi.h"
+#include "Vomu_pe_gls_planted.h"
+#include "omu/ref/octomap_ref.h"
+#include "omu/sim/events.h"
+#include "pe_driver.h"
+
+using omu::Key;
+using omu::ref::VoxelUpdate;
+using omu::tb::PeDriver;
+
+namespace {
+
+// omu_pe's default Rows: the netlist is synthesized at the default parameters (what make
+// synth reports); omu_pe_gls's port widths check it.
+constexpr unsigned kRows = 4096;
+constexpr double kRes = 0.2;
+// Updates of the real-scan window: the run-time budget of the test (docs/verification.md).
+constexpr size_t kWindow = OMU_GLS_WINDOW;
+
+// The seed of the SRAM initial contents (omu_gls_sram_init), set before a model is built.
+uint64_t g_sram_seed = 0;
+
+uint64_t mix64(uint64_t x) {  // splitmix64's finalizer
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+// The instance path below the PE: the part after "u_rtl." or "u_gl.", without the escapes of
+// the netlist's flattened names ("\gen_bank[0].u_bank.u_macro " -> "gen_bank[0].u_bank.u_macro").
+std::string below_pe(const std::string& inst) {
+  size_t p = std::string::npos, n = 0;
+  for (const char* side : {"u_rtl.", "u_gl."}) {
+    const size_t q = inst.find(side);
+    if (q != std::string::npos) {
+      p = q;
+      n = std::string(side).size();
+      break;
+    }
+  }
+  if (p == std::string::npos) {
+    std::fprintf(stderr, "omu_gls_sram_init: SRAM instance '%s' is not below u_rtl or u_gl\n", inst.c_str());
+    std::abort();
+  }
+  std::string s;
+  for (char c : inst.substr(p + n))
+    if (c != '\\' && c != ' ') s += c;
+  return s;
+}
+
+// The emitted DPI calls of the test's SRAM models, named by path below the PE.
+std::vector<std::string> g_sram_instances;
+
+}  // namespace
+
+// DPI-C import of verif/gls/omu_sram_1rw_macro.sv: the initial word `addr` of an SRAM
+// instance (addr = Depth: its output register). The same on both sides of omu_pe_gls.
+extern "C" unsigned long long omu_gls_sram_init(const char* inst, unsigned int addr) {
+  const std::string s = below_pe(inst);
+  if (addr == 0) g_sram_instances.push_back(std::string(inst));
+  uint64_t h = mix64(g_sram_seed);
+  for (char c : s) h = mix64(h ^ static_cast<unsigned char>(c));
+  return mix64(h ^ addr);
+}
+
+namespace {
+
+using Gls = Vomu_pe_gls;
+using Pe = PeDriver<Gls>;
+
+// The updates of scan.dat in ray semantics at 0.2 m that fall into the first-level octant of
+// the sensor origin (the first update of a ray is the origin's voxel): every ray starts in it,
+// so the free space around the sensor reaches the clamp and prunes in any window of the stream.
+std::vector<VoxelUpdate> scan_octant_stream(const std::string& dat, int* octant) {
+  const auto all = omu::ref::ray_updates(omu::ref::load_scan_dat(dat), kRes, -1, -1, 0);
+  *octant = all.empty() ? 0 : int(omu::child_index(all.front().key, 0));
+  std::vector<VoxelUpdate> ups;
+  for (const auto& u : all)
+    if (int(omu::child_index(u.key, 0)) == *octant) ups.push_back(u);
+  return ups;
+}
+
+Key random_key_in(omu::Dice& d, int octant) {
+  return Key{static_cast<uint16_t>((octant & 1) << 15 | (d.bits() & 0x7fff)),
+             static_cast<uint16_t>(((octant >> 1) & 1) << 15 | (d.bits() & 0x7fff)),
+             static_cast<uint16_t>(((octant >> 2) & 1) << 15 | (d.bits() & 0x7fff))};
+}
+
+// The comparison ran at every rising edge and found nothing.
+void expect_compared_every_cycle(omu::Dut<Gls>& dut, const std::string& replay) {
+  EXPECT_EQ(dut->gls_cycles_o, dut.cycle()) << "the comparison did not run at every edge; " << replay;
+  EXPECT_EQ(dut->gls_mismatches_o, 0u) << replay;
+}
+
+TEST(PeGls, RealScanStreamMatchesRtlAndModel) {
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const uint64_t seed = omu::tb::seed();
+  const std::string replay = omu::tb::replay(seed);
+  int octant = 0;
+  const std::vector<VoxelUpdate> ups = scan_octant_stream(dat, &octant);
+  ASSERT_GT(ups.size(), kWindow);
+
+  omu::Dice dice(seed);
+  const size_t start = dice.below(ups.size() - kWindow);
+  const omu::Pattern pat{"BothRandom", omu::Gate::percent(25), omu::Gate::percent(50)};
+
+  omu::events::set_record(false);
+  g_sram_seed = seed;
+  g_sram_instances.clear();
+  omu::Dut<Gls> dut;
+  // 9 SRAMs per side (8 banks and the prune stack), each initialised once.
+  EXPECT_EQ(g_sram_instances.size(), 18u);
+  Pe pe(dut, kRows, pat, seed ^ 0x9e3779b9);
+  pe.set_replay(replay);
+  const auto t0 = std::chrono::steady_clock::now();
+
+  // 1. The real-scan window, with queries, readbacks, one OpClear and err_clear pulses.
+  std::deque<Key> recent;
+  uint64_t queries = 0, reads = 0, reads_checked = 0;
+  const size_t clear_at = kWindow / 4 + dice.below(kWindow / 4);
+  for (size_t i = 0; i < kWindow; ++i) {
+    const VoxelUpdate& u = ups[start + i];
+    pe.update(u.key, u.hit);
+    recent.push_back(u.key);
+    if (recent.size() > 256) recent.pop_front();
+    if (dice.chance(1, 48)) {  // a voxel of the last 256 updates
+      pe.query(recent[dice.below(recent.size())]);
+      ++queries;
+    }
+    if (dice.chance(1, 256)) {  // anywhere in the octant (mostly unknown)
+      pe.query(random_key_in(dice, octant));
+      ++queries;
+    }
+    if (dice.chance(1, 192)) {  // any word of the memory, written or not
+      const uint32_t row = static_cast<uint32_t>(dice.below(kRows));
+      const unsigned bank = static_cast<unsigned>(dice.below(omu::kNumBanks));
+      const uint64_t w = pe.read_word(row, bank);
+      ++reads;
+      if (row >= 1 && row < pe.model().next_unused()) {
+        EXPECT_EQ(w, pe.model().word(row, bank)) << "row " << row << " bank " << bank << "; " << replay;
+        ++reads_checked;
+      }
+    }
+    if (dice.chance(1, 1024)) pe.pulse_err_clear();
+    if (i == clear_at) pe.clear_map();
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+  const uint64_t scan_updates = dut->cnt_updates_o, scan_prunes = dut->cnt_prunes_o;
+  const uint64_t scan_expands = dut->cnt_expands_o, scan_rows = dut->rows_hwm_o;
+
+  // 2. A dense 8^3 block beside the window's last voxel (a window of the ray stream seldom
+  //    covers all 8 siblings of a node, so it seldom prunes): every voxel hit until the clamp
+  //    (prunes cascading over three levels, then no-ops on the pruned node), then misses at
+  //    random voxels inside (expansions).
+  const Key last = ups[start + kWindow - 1].key;
+  const Key base{static_cast<uint16_t>(last.x & ~7u), static_cast<uint16_t>(last.y & ~7u),
+                 static_cast<uint16_t>(last.z & ~7u)};
+  auto in_block = [&](unsigned i) {
+    return Key{static_cast<uint16_t>(base.x + (i & 7)), static_cast<uint16_t>(base.y + ((i >> 3) & 7)),
+               static_cast<uint16_t>(base.z + (i >> 6))};
+  };
+  for (int pass = 0; pass < 6; ++pass)
+    for (unsigned i = 0; i < 512; ++i) {
+      pe.update(in_block(i), true);
+      if (::testing::Test::HasFatalFailure()) return;
+    }
+  pe.query(in_block(0));
+  for (int i = 0; i < 64; ++i) {
+    pe.update(in_block(static_cast<unsigned>(dice.below(512))), false);
+    if (i % 8 == 0) pe.query(in_block(static_cast<unsigned>(dice.below(512))));
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+  pe.expect_memory_equal();
+  if (::testing::Test::HasFatalFailure()) return;
+  EXPECT_GE(dut->cnt_prunes_o - scan_prunes, 73u) << "the block did not prune fully; " << replay;  // 64 + 8 + 1
+  EXPECT_GT(dut->cnt_expands_o, scan_expands) << replay;
+  EXPECT_GT(dut->cnt_noops_o, 0u) << replay;
+  const uint64_t block_prunes = dut->cnt_prunes_o - scan_prunes;
+  const uint64_t block_expands = dut->cnt_expands_o - scan_expands;
+
+  // 3. Sparse keys until the memory is full: refused updates, overflow_o, refusal events.
+  uint64_t sparse = 0;
+  while (dut->cnt_refused_o < 4 && sparse < 4 * kRows) {
+    pe.update(random_key_in(dice, octant), dice.chance(1, 2));
+    ++sparse;
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+  pe.expect_memory_equal();
+  if (::testing::Test::HasFatalFailure()) return;
+  EXPECT_GT(dut->cnt_refused_o, 0u) << replay;
+  EXPECT_TRUE(dut->overflow_o) << replay;
+  const uint64_t refused = dut->cnt_refused_o;
+  pe.pulse_err_clear();
+  EXPECT_FALSE(dut->overflow_o) << replay;
+
+  // 4. A soft reset while an update is walking, then more of the scan (compared with the
+  //    RTL only: PeModel has no soft reset).
+  const size_t more = std::min<size_t>(2000, ups.size() - start - kWindow);
+  for (size_t i = 0; i < more; ++i) {
+    pe.update(ups[start + kWindow + i].key, ups[start + kWindow + i].hit);
+    if (i == 10) {
+      dut->clr_i = 1;
+      pe.cycle();
+      dut->clr_i = 0;
+    }
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+  pe.drain();
+  pe.cycle();  // the outputs after the last edge, compared at one more edge
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  expect_compared_every_cycle(dut, replay);
+  EXPECT_EQ(dut.error_count(), 0u) << replay;
+  omu::events::set_record(true);
+
+  std::printf(
+      "[gls] scan.dat 0.2 m octant %d: %zu updates from %zu of %zu (OpClear after %zu): %llu updates, "
+      "%llu prunes, %llu expansions, %llu rows high-water; %llu queries, %llu readbacks (%llu checked "
+      "against the model); the 8^3 block: %llu prunes, %llu expansions; %llu sparse updates to a full "
+      "memory (%llu refused); %zu updates around a soft reset\n",
+      octant, kWindow, start, ups.size(), clear_at + 1, (unsigned long long)scan_updates,
+      (unsigned long long)scan_prunes, (unsigned long long)scan_expands, (unsigned long long)scan_rows,
+      (unsigned long long)queries, (unsigned long long)reads, (unsigned long long)reads_checked,
+      (unsigned long long)block_prunes, (unsigned long long)block_expands, (unsigned long long)sparse, (unsigned long long)refused, more);
+  std::printf("[gls] %llu cycles, 16 outputs of omu_pe compared at every edge: %llu cycles differ; %.1f s (%.0f cycles/s)\n",
+              (unsigned long long)dut->gls_cycles_o, (unsigned long long)dut->gls_mismatches_o, secs,
+              double(dut->gls_cycles_o) / secs);
+}
+
+// The planted bug: a netlist with one gate complemented must be caught by the comparison.
+TEST(PeGls, PlantedGateIsCaught) {
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const uint64_t seed = omu::tb::seed();
+  int octant = 0;
+  const std::vector<VoxelUpdate> ups = scan_octant_stream(dat, &octant);
+  omu::Dice dice(seed);
+  const size_t start = dice.below(ups.size() - 1000);
+
+  omu::events::set_record(false);
+  g_sram_seed = seed;
+  omu::Dut<Vomu_pe_gls_planted> dut;
+  omu::tb::drive_params(dut.model(), omu::default_params());
+  dut->req_valid_i = 0;
+  dut->rsp_ready_i = 1;
+  dut->err_clear_i = 0;
+  dut->clr_i = 0;
+  testing::internal::CaptureStdout();
+  dut.reset();
+  // The stream through the netlist's handshake, until the comparison reports a difference.
+  size_t sent = 0;
+  while (sent < 1000 && dut->gls_mismatches_o == 0) {
+    dut->req_valid_i = 1;
+    dut->req_i = omu::tb::pack_req(omu::tb::kOpUpdate, ups[start + sent].hit, ups[start + sent].key);
+    dut.eval();
+    const bool fire = dut->req_ready_o;
+    dut.tick();
+    if (fire) ++sent;
+  }
+  dut->req_valid_i = 0;
+  dut.tick();
+  std::fflush(stdout);
+  const std::string out = testing::internal::GetCapturedStdout();
+  omu::events::set_record(true);
+  std::printf("%s", out.c_str());
+  EXPECT_GT(dut->gls_mismatches_o, 0u) << "the planted gate was not caught after " << sent << " updates";
+  EXPECT_TRUE(dut.error());
+  EXPECT_NE(out.find("[gls] cycle "), std::string::npos) << out;
+  EXPECT_NE(out.find(" differs: rtl 0x"), std::string::npos) << out;
+  std::printf("[gls] planted gate caught after %zu updates, at cycle %llu\n", sent,
+              (unsigned long long)(dut->gls_cycles_o));
+}
+
+}  // namespace
