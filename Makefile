@@ -9,6 +9,8 @@
 #   make synth   Yosys synthesis checks, generic + Xilinx 7-series reports, logic depth (build/synth/)
 #   make formal  formal proofs with yosys-smtbmc + z3, and their planted bugs (build/formal/)
 #   make export-filelist   the RTL file list for another tool (docs/integration.md)
+#   make gls     gate-level simulation of omu_pe over the whole real-scan octant (long; ctest
+#                runs a 40,000-update window of it: verif/gls/, docs/verification.md)
 #   make bench   benchmarks on the paper's environments (long; never part of make test):
 #                writes docs/performance.md and docs/perf/*.png (scripts/bench.sh)
 #   make clean   remove build/
@@ -49,7 +51,7 @@ FILELIST_OUT ?= $(BUILD)/omu_$(FILELIST_SRAM).$(if $(filter tcl-vivado,$(FILELIS
 VERILATOR ?= verilator
 LINT_FLAGS := --lint-only -Wall --assert lint/omu.vlt -f rtl/omu.f
 
-.PHONY: all build deps test lint synth formal export-filelist bench clean
+.PHONY: all build deps test lint synth formal export-filelist bench clean gls
 
 all: build
 
@@ -91,6 +93,9 @@ export-filelist:
 	python3 scripts/export_filelist.py --format $(FILELIST_FORMAT) --sram $(FILELIST_SRAM) \
 	  $(FILELIST_ARGS) -o $(FILELIST_OUT)
 	@echo "export-filelist: $(FILELIST_OUT)"
+
+gls: build
+	OMU_GLS_WINDOW=0x7fffffff $(BUILD)/verif/gls/test_pe_gls --gtest_filter='PeGls.RealScan*'
 
 bench: $(BUILD)/CMakeCache.txt
 	scripts/bench.sh $(BUILD)

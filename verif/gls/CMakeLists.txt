@@ -14,7 +14,8 @@
 
 set(OMU_GLS_PLANT "path_word_val[16]" CACHE STRING
     "The net whose driving gate the planted netlist complements (scripts/gls_netlist.sh --plant)")
-set(OMU_GLS_WINDOW 6000 CACHE STRING "Updates of the real-scan window of PeGls.RealScanStream*")
+set(OMU_GLS_WINDOW 40000 CACHE STRING
+    "Updates of the real-scan window of PeGls.RealScanStreamMatchesRtlAndModel (CI budget; env OMU_GLS_WINDOW overrides)")
 
 find_program(OMU_VERILATOR verilator REQUIRED)
 find_program(OMU_YOSYS yosys REQUIRED)
@@ -87,7 +88,8 @@ add_executable(test_pe_gls test_pe_gls.cpp)
 add_dependencies(test_pe_gls Vomu_pe_gls_model Vomu_pe_gls_planted_model)
 target_include_directories(test_pe_gls PRIVATE ${CMAKE_SOURCE_DIR}/verif/pe
   ${CMAKE_CURRENT_BINARY_DIR}/Vomu_pe_gls_vl ${CMAKE_CURRENT_BINARY_DIR}/Vomu_pe_gls_planted_vl)
-target_compile_definitions(test_pe_gls PRIVATE OMU_GLS_WINDOW=${OMU_GLS_WINDOW})
+target_compile_definitions(test_pe_gls PRIVATE OMU_GLS_WINDOW=${OMU_GLS_WINDOW}
+  OMU_GLS_PLANT="${OMU_GLS_PLANT}")
 target_link_libraries(test_pe_gls PRIVATE omu_tb omu_model omu_ref
   ${CMAKE_CURRENT_BINARY_DIR}/Vomu_pe_gls_vl/Vomu_pe_gls__ALL.a
   ${CMAKE_CURRENT_BINARY_DIR}/Vomu_pe_gls_planted_vl/Vomu_pe_gls_planted__ALL.a

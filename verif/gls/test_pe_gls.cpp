@@ -46,8 +46,12 @@ namespace {
 // synth reports); omu_pe_gls's port widths check it.
 constexpr unsigned kRows = 4096;
 constexpr double kRes = 0.2;
-// Updates of the real-scan window: the run-time budget of the test (docs/verification.md).
-constexpr size_t kWindow = OMU_GLS_WINDOW;
+// Updates of the real-scan window: OMU_GLS_WINDOW from the environment (longer runs), else
+// the CMake default, which is the CI budget of the test (docs/verification.md).
+size_t window_size() {
+  const char* v = std::getenv("OMU_GLS_WINDOW");
+  return v && *v ? std::strtoull(v, nullptr, 0) : size_t{OMU_GLS_WINDOW};
+}
 
 // The seed of the SRAM initial contents (omu_gls_sram_init), set before a model is built.
 uint64_t g_sram_seed = 0;
@@ -131,10 +135,11 @@ TEST(PeGls, RealScanStreamMatchesRtlAndModel) {
   const std::string replay = omu::tb::replay(seed);
   int octant = 0;
   const std::vector<VoxelUpdate> ups = scan_octant_stream(dat, &octant);
-  ASSERT_GT(ups.size(), kWindow);
+  const size_t window = std::min(window_size(), ups.size() - 1);
+  ASSERT_GT(window, 0u);
 
   omu::Dice dice(seed);
-  const size_t start = dice.below(ups.size() - kWindow);
+  const size_t start = dice.below(ups.size() - window);
   const omu::Pattern pat{"BothRandom", omu::Gate::percent(25), omu::Gate::percent(50)};
 
   omu::events::set_record(false);
@@ -150,8 +155,8 @@ TEST(PeGls, RealScanStreamMatchesRtlAndModel) {
   // 1. The real-scan window, with queries, readbacks, one OpClear and err_clear pulses.
   std::deque<Key> recent;
   uint64_t queries = 0, reads = 0, reads_checked = 0;
-  const size_t clear_at = kWindow / 4 + dice.below(kWindow / 4);
-  for (size_t i = 0; i < kWindow; ++i) {
+  const size_t clear_at = window / 4 + dice.below(window / 4 + 1);
+  for (size_t i = 0; i < window; ++i) {
     const VoxelUpdate& u = ups[start + i];
     pe.update(u.key, u.hit);
     recent.push_back(u.key);
@@ -185,7 +190,7 @@ TEST(PeGls, RealScanStreamMatchesRtlAndModel) {
   //    covers all 8 siblings of a node, so it seldom prunes): every voxel hit until the clamp
   //    (prunes cascading over three levels, then no-ops on the pruned node), then misses at
   //    random voxels inside (expansions).
-  const Key last = ups[start + kWindow - 1].key;
+  const Key last = ups[start + window - 1].key;
   const Key base{static_cast<uint16_t>(last.x & ~7u), static_cast<uint16_t>(last.y & ~7u),
                  static_cast<uint16_t>(last.z & ~7u)};
   auto in_block = [&](unsigned i) {
@@ -228,9 +233,9 @@ TEST(PeGls, RealScanStreamMatchesRtlAndModel) {
 
   // 4. A soft reset while an update is walking, then more of the scan (compared with the
   //    RTL only: PeModel has no soft reset).
-  const size_t more = std::min<size_t>(2000, ups.size() - start - kWindow);
+  const size_t more = std::min<size_t>(2000, ups.size() - start - window);
   for (size_t i = 0; i < more; ++i) {
-    pe.update(ups[start + kWindow + i].key, ups[start + kWindow + i].hit);
+    pe.update(ups[start + window + i].key, ups[start + window + i].hit);
     if (i == 10) {
       dut->clr_i = 1;
       pe.cycle();
@@ -250,7 +255,7 @@ TEST(PeGls, RealScanStreamMatchesRtlAndModel) {
       "%llu prunes, %llu expansions, %llu rows high-water; %llu queries, %llu readbacks (%llu checked "
       "against the model); the 8^3 block: %llu prunes, %llu expansions; %llu sparse updates to a full "
       "memory (%llu refused); %zu updates around a soft reset\n",
-      octant, kWindow, start, ups.size(), clear_at + 1, (unsigned long long)scan_updates,
+      octant, window, start, ups.size(), clear_at + 1, (unsigned long long)scan_updates,
       (unsigned long long)scan_prunes, (unsigned long long)scan_expands, (unsigned long long)scan_rows,
       (unsigned long long)queries, (unsigned long long)reads, (unsigned long long)reads_checked,
       (unsigned long long)block_prunes, (unsigned long long)block_expands, (unsigned long long)sparse, (unsigned long long)refused, more);
@@ -266,7 +271,9 @@ TEST(PeGls, PlantedGateIsCaught) {
   int octant = 0;
   const std::vector<VoxelUpdate> ups = scan_octant_stream(dat, &octant);
   omu::Dice dice(seed);
-  const size_t start = dice.below(ups.size() - 1000);
+  constexpr size_t kMaxUpdates = 4000;  // 25 seeds: caught after 2 to 148 updates
+  ASSERT_GT(ups.size(), kMaxUpdates);
+  const size_t start = dice.below(ups.size() - kMaxUpdates);
 
   omu::events::set_record(false);
   g_sram_seed = seed;
@@ -280,7 +287,7 @@ TEST(PeGls, PlantedGateIsCaught) {
   dut.reset();
   // The stream through the netlist's handshake, until the comparison reports a difference.
   size_t sent = 0;
-  while (sent < 1000 && dut->gls_mismatches_o == 0) {
+  while (sent < kMaxUpdates && dut->gls_mismatches_o == 0) {
     dut->req_valid_i = 1;
     dut->req_i = omu::tb::pack_req(omu::tb::kOpUpdate, ups[start + sent].hit, ups[start + sent].key);
     dut.eval();
@@ -298,8 +305,7 @@ TEST(PeGls, PlantedGateIsCaught) {
   EXPECT_TRUE(dut.error());
   EXPECT_NE(out.find("[gls] cycle "), std::string::npos) << out;
   EXPECT_NE(out.find(" differs: rtl 0x"), std::string::npos) << out;
-  std::printf("[gls] planted gate caught after %zu updates, at cycle %llu\n", sent,
-              (unsigned long long)(dut->gls_cycles_o));
+  std::printf("[gls] planted gate (%s) caught after %zu updates\n", OMU_GLS_PLANT, sent);
 }
 
 }  // namespace
