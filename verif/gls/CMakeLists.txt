@@ -84,7 +84,7 @@ endfunction()
 omu_gls_model(Vomu_pe_gls ${_gls_net}/omu_pe_gl.v RUNTIME)
 omu_gls_model(Vomu_pe_gls_planted ${_gls_net}/planted/omu_pe_gl.v)
 
-add_executable(test_pe_gls test_pe_gls.cpp)
+add_executable(test_pe_gls test_pe_gls.cpp gls_sram.cpp)
 add_dependencies(test_pe_gls Vomu_pe_gls_model Vomu_pe_gls_planted_model)
 target_include_directories(test_pe_gls PRIVATE ${CMAKE_SOURCE_DIR}/verif/pe
   ${CMAKE_CURRENT_BINARY_DIR}/Vomu_pe_gls_vl ${CMAKE_CURRENT_BINARY_DIR}/Vomu_pe_gls_planted_vl)

@@ -10,9 +10,10 @@
 // write).
 //
 // Initial contents: every word and the output register come from the DPI function
-// omu_gls_sram_init (verif/gls/test_pe_gls.cpp), a hash of the test seed, the instance's
-// path below the PE (the part after u_rtl. or u_gl.) and the address. So the RTL PE's SRAMs
-// and the netlist's start with the same random contents, which follow the test seed.
+// omu_gls_sram_init (verif/gls/gls_sram.cpp), a hash of the test seed, the instance's
+// path below the compared block (the part after u_rtl. or u_gl.) and the address. So the RTL
+// side's SRAMs and the netlist's start with the same random contents, which follow the test
+// seed.
 module omu_sram_1rw_macro #(
   parameter int unsigned Depth = 1024,
   parameter int unsigned Width = 64,

@@ -30,8 +30,8 @@
 #include <vector>
 
 #include "Vomu_pe_gls.h"
-#include "Vomu_pe_gls__Dpi.h"
 #include "Vomu_pe_gls_planted.h"
+#include "gls_sram.h"
 #include "omu/ref/octomap_ref.h"
 #include "omu/sim/events.h"
 #include "pe_driver.h"
@@ -52,55 +52,6 @@ size_t window_size() {
   const char* v = std::getenv("OMU_GLS_WINDOW");
   return v && *v ? std::strtoull(v, nullptr, 0) : size_t{OMU_GLS_WINDOW};
 }
-
-// The seed of the SRAM initial contents (omu_gls_sram_init), set before a model is built.
-uint64_t g_sram_seed = 0;
-
-uint64_t mix64(uint64_t x) {  // splitmix64's finalizer
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-// The instance path below the PE: the part after "u_rtl." or "u_gl.", without the escapes of
-// the netlist's flattened names ("\gen_bank[0].u_bank.u_macro " -> "gen_bank[0].u_bank.u_macro").
-std::string below_pe(const std::string& inst) {
-  size_t p = std::string::npos, n = 0;
-  for (const char* side : {"u_rtl.", "u_gl."}) {
-    const size_t q = inst.find(side);
-    if (q != std::string::npos) {
-      p = q;
-      n = std::string(side).size();
-      break;
-    }
-  }
-  if (p == std::string::npos) {
-    std::fprintf(stderr, "omu_gls_sram_init: SRAM instance '%s' is not below u_rtl or u_gl\n", inst.c_str());
-    std::abort();
-  }
-  std::string s;
-  for (char c : inst.substr(p + n))
-    if (c != '\\' && c != ' ') s += c;
-  return s;
-}
-
-// The emitted DPI calls of the test's SRAM models, named by path below the PE.
-std::vector<std::string> g_sram_instances;
-
-}  // namespace
-
-// DPI-C import of verif/gls/omu_sram_1rw_macro.sv: the initial word `addr` of an SRAM
-// instance (addr = Depth: its output register). The same on both sides of omu_pe_gls.
-extern "C" unsigned long long omu_gls_sram_init(const char* inst, unsigned int addr) {
-  const std::string s = below_pe(inst);
-  if (addr == 0) g_sram_instances.push_back(std::string(inst));
-  uint64_t h = mix64(g_sram_seed);
-  for (char c : s) h = mix64(h ^ static_cast<unsigned char>(c));
-  return mix64(h ^ addr);
-}
-
-namespace {
 
 using Gls = Vomu_pe_gls;
 using Pe = PeDriver<Gls>;
@@ -143,11 +94,10 @@ TEST(PeGls, RealScanStreamMatchesRtlAndModel) {
   const omu::Pattern pat{"BothRandom", omu::Gate::percent(25), omu::Gate::percent(50)};
 
   omu::events::set_record(false);
-  g_sram_seed = seed;
-  g_sram_instances.clear();
+  omu::gls::set_sram_seed(seed);
   omu::Dut<Gls> dut;
   // 9 SRAMs per side (8 banks and the prune stack), each initialised once.
-  EXPECT_EQ(g_sram_instances.size(), 18u);
+  EXPECT_EQ(omu::gls::sram_instances().size(), 18u);
   Pe pe(dut, kRows, pat, seed ^ 0x9e3779b9);
   pe.set_replay(replay);
   const auto t0 = std::chrono::steady_clock::now();
@@ -276,7 +226,7 @@ TEST(PeGls, PlantedGateIsCaught) {
   const size_t start = dice.below(ups.size() - kMaxUpdates);
 
   omu::events::set_record(false);
-  g_sram_seed = seed;
+  omu::gls::set_sram_seed(seed);
   omu::Dut<Vomu_pe_gls_planted> dut;
   omu::tb::drive_params(dut.model(), omu::default_params());
   dut->req_valid_i = 0;
