@@ -11,6 +11,8 @@
 #   make export-filelist   the RTL file list for another tool (docs/integration.md)
 #   make gls     gate-level simulation of omu_pe over the whole real-scan octant (long; ctest
 #                runs a 40,000-update window of it: verif/gls/, docs/verification.md)
+#   make gls-top gate-level simulation of omu_top on points of the embedded scan (long: the
+#                netlist alone takes Yosys ~10 minutes; not in make or make test)
 #   make bench   benchmarks on the paper's environments (long; never part of make test):
 #                writes docs/performance.md and docs/perf/*.png (scripts/bench.sh)
 #   make clean   remove build/
@@ -51,7 +53,7 @@ FILELIST_OUT ?= $(BUILD)/omu_$(FILELIST_SRAM).$(if $(filter tcl-vivado,$(FILELIS
 VERILATOR ?= verilator
 LINT_FLAGS := --lint-only -Wall --assert lint/omu.vlt -f rtl/omu.f
 
-.PHONY: all build deps test lint synth formal export-filelist bench clean gls
+.PHONY: all build deps test lint synth formal export-filelist bench clean gls gls-top
 
 all: build
 
@@ -96,6 +98,10 @@ export-filelist:
 
 gls: build
 	OMU_GLS_WINDOW=0x7fffffff $(BUILD)/verif/gls/test_pe_gls --gtest_filter='PeGls.RealScan*'
+
+gls-top: $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target test_top_gls
+	$(BUILD)/verif/gls/test_top_gls
 
 bench: $(BUILD)/CMakeCache.txt
 	scripts/bench.sh $(BUILD)

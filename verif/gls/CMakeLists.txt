@@ -1,16 +1,18 @@
 # Copyright 2026 The OMU Authors
 # SPDX-License-Identifier: Apache-2.0
 #
-# Gate-level simulation of omu_pe (docs/verification.md "Gate-level simulation"):
-#   1. scripts/gls_netlist.sh: make synth's generic flow of omu_pe, flattened, renamed
-#      omu_pe_gl, as Verilog; also the same netlist with one gate complemented (OMU_GLS_PLANT).
-#      Re-run whenever an RTL file, the file list or one of the scripts changes.
+# Gate-level simulation (docs/verification.md "Gate-level simulation"):
+#   1. scripts/gls_netlist.sh: make synth's generic flow of the top, flattened, renamed
+#      <top>_gl, as Verilog; for omu_pe also the same netlist with one gate complemented
+#      (OMU_GLS_PLANT). Re-run whenever an RTL file, the file list or one of the scripts changes.
 #   2. Verilator, at build time (the netlist does not exist when CMake configures, so this is
-#      not omu_verilate): the wrapper omu_pe_gls (RTL PE + netlist + comparison) with the SRAM
-#      model omu_sram_1rw_macro.sv on both sides (OMU_SRAM_BLACKBOX), the same options as
+#      not omu_verilate): the wrapper <top>_gls (RTL + netlist + comparison) with the SRAM
+#      model omu_sram_1rw_macro.sv on both sides (OMU_SRAM_BLACKBOX), the options of
 #      omu_verilate (assertions, -Wall, random initial state, FST), built into a static
-#      library by Verilator's own make (--build), compiled through ccache when there is one.
-#   3. test_pe_gls: the GoogleTest binary with both models (the netlist and the planted one).
+#      library by Verilator's own make (--build), through ccache when there is one.
+#   3. test_pe_gls (in `make` and ctest): both omu_pe models, the netlist and the planted one.
+#      test_top_gls (not in `make` or ctest: the omu_top netlist takes Yosys ~10 minutes):
+#      `make gls-top`.
 
 set(OMU_GLS_PLANT "path_word_val[16]" CACHE STRING
     "The net whose driving gate the planted netlist complements (scripts/gls_netlist.sh --plant)")
@@ -21,17 +23,25 @@ find_program(OMU_VERILATOR verilator REQUIRED)
 find_program(OMU_YOSYS yosys REQUIRED)
 
 set(_gls_net ${CMAKE_CURRENT_BINARY_DIR}/netlist)
-set(_gls_scripts ${CMAKE_SOURCE_DIR}/scripts/gls_netlist.sh ${CMAKE_SOURCE_DIR}/scripts/synth.sh
-    ${CMAKE_SOURCE_DIR}/scripts/synth_report.py)
+set(_gls_deps ${OMU_RTL_SOURCES} ${CMAKE_SOURCE_DIR}/rtl/omu.f ${CMAKE_SOURCE_DIR}/scripts/gls_netlist.sh
+    ${CMAKE_SOURCE_DIR}/scripts/synth.sh ${CMAKE_SOURCE_DIR}/scripts/synth_report.py)
 add_custom_command(
   OUTPUT ${_gls_net}/omu_pe_gl.v ${_gls_net}/planted/omu_pe_gl.v
   COMMAND ${CMAKE_COMMAND} -E env YOSYS=${OMU_YOSYS} SYNTH_JOBS=1
           ${CMAKE_SOURCE_DIR}/scripts/gls_netlist.sh ${_gls_net} omu_pe --plant ${OMU_GLS_PLANT}
-  DEPENDS ${OMU_RTL_SOURCES} ${CMAKE_SOURCE_DIR}/rtl/omu.f ${_gls_scripts}
+  DEPENDS ${_gls_deps}
   COMMENT "Yosys: generic netlist of omu_pe for the gate-level simulation (scripts/gls_netlist.sh)"
   VERBATIM)
 # One target runs Yosys; the models depend on it (two targets may not both run the command).
 add_custom_target(omu_pe_gl_netlist DEPENDS ${_gls_net}/omu_pe_gl.v ${_gls_net}/planted/omu_pe_gl.v)
+add_custom_command(
+  OUTPUT ${_gls_net}/top/omu_top_gl.v
+  COMMAND ${CMAKE_COMMAND} -E env YOSYS=${OMU_YOSYS} SYNTH_JOBS=1
+          ${CMAKE_SOURCE_DIR}/scripts/gls_netlist.sh ${_gls_net}/top omu_top
+  DEPENDS ${_gls_deps}
+  COMMENT "Yosys: generic netlist of omu_top for the gate-level simulation (about 10 minutes)"
+  VERBATIM)
+add_custom_target(omu_top_gl_netlist DEPENDS ${_gls_net}/top/omu_top_gl.v)
 
 # The RTL of the file list, without the empty black box (the model below replaces it).
 set(_gls_rtl ${OMU_RTL_SOURCES})
@@ -47,42 +57,49 @@ if(CCACHE_PROGRAM)
   set(_gls_makeflags -MAKEFLAGS ${_gls_objcache})
 endif()
 
-# omu_gls_model(<prefix> <netlist> [RUNTIME]): verilates omu_pe_gls over <netlist> into
+# omu_gls_model(<prefix> TOP <wrapper> NETLIST <file> NETLIST_TARGET <target> [ARGS ...]
+#               [RUNTIME]): verilates the wrapper verif/gls/<wrapper>.sv over <file> into
 # <prefix>_vl/<prefix>__ALL.a, with RUNTIME also the Verilator run-time library
 # <prefix>_vl/libverilated.a (make -f verilated_lib.mk; one per executable); target
-# <prefix>_model builds them.
-function(omu_gls_model prefix netlist)
+# <prefix>_model builds them, after <target> (the netlist).
+function(omu_gls_model prefix)
+  cmake_parse_arguments(M "RUNTIME" "TOP;NETLIST;NETLIST_TARGET" "ARGS" ${ARGN})
   set(_vdir ${CMAKE_CURRENT_BINARY_DIR}/${prefix}_vl)
   set(_rt_out "")
   set(_rt_cmd "")
-  if("RUNTIME" IN_LIST ARGN)
+  if(M_RUNTIME)
     set(_rt_out ${_vdir}/libverilated.a)
     set(_rt_cmd COMMAND ${CMAKE_COMMAND} -E env CCACHE_NOHASHDIR=1 CCACHE_BASEDIR=${CMAKE_BINARY_DIR}
         make -C ${_vdir} -f ${prefix}.mk -f ${CMAKE_CURRENT_SOURCE_DIR}/verilated_lib.mk
         ${_gls_objcache} libverilated.a)
   endif()
-  set(_src ${CMAKE_SOURCE_DIR}/lint/omu.vlt ${CMAKE_CURRENT_SOURCE_DIR}/omu_pe_gls.vlt ${_gls_rtl}
-      ${CMAKE_CURRENT_SOURCE_DIR}/omu_sram_1rw_macro.sv ${netlist}
-      ${CMAKE_CURRENT_SOURCE_DIR}/omu_pe_gls.sv)
+  set(_src ${CMAKE_SOURCE_DIR}/lint/omu.vlt ${CMAKE_CURRENT_SOURCE_DIR}/gls_netlist.vlt ${_gls_rtl}
+      ${CMAKE_CURRENT_SOURCE_DIR}/omu_sram_1rw_macro.sv ${M_NETLIST}
+      ${CMAKE_CURRENT_SOURCE_DIR}/${M_TOP}.sv)
   add_custom_command(
     OUTPUT ${_vdir}/${prefix}__ALL.a ${_vdir}/${prefix}.h ${_rt_out}
     COMMAND ${CMAKE_COMMAND} -E env CCACHE_NOHASHDIR=1 CCACHE_BASEDIR=${CMAKE_BINARY_DIR}
             CCACHE_SLOPPINESS=time_macros,include_file_mtime,include_file_ctime
             ${OMU_VERILATOR} --cc --build -j 2 --prefix ${prefix} --Mdir ${_vdir}
-            --top-module omu_pe_gls -GRows=4096
+            --top-module ${M_TOP} ${M_ARGS}
             --assert -Wall --x-assign unique --x-initial unique --trace-fst --trace-structs
             -DOMU_SRAM_BLACKBOX ${_gls_incs} ${_gls_makeflags} ${_src}
     ${_rt_cmd}
     COMMAND ${CMAKE_COMMAND} -E touch ${_vdir}/${prefix}__ALL.a
     DEPENDS ${_src} ${CMAKE_CURRENT_SOURCE_DIR}/verilated_lib.mk
-    COMMENT "Verilator: omu_pe_gls over ${netlist}"
+    COMMENT "Verilator: ${M_TOP} over ${M_NETLIST}"
     VERBATIM)
   add_custom_target(${prefix}_model DEPENDS ${_vdir}/${prefix}__ALL.a)
-  add_dependencies(${prefix}_model omu_pe_gl_netlist)
+  add_dependencies(${prefix}_model ${M_NETLIST_TARGET})
 endfunction()
 
-omu_gls_model(Vomu_pe_gls ${_gls_net}/omu_pe_gl.v RUNTIME)
-omu_gls_model(Vomu_pe_gls_planted ${_gls_net}/planted/omu_pe_gl.v)
+# ---------------------------------------------------------------------------------------------
+# omu_pe: in `make` and ctest
+# ---------------------------------------------------------------------------------------------
+omu_gls_model(Vomu_pe_gls TOP omu_pe_gls NETLIST ${_gls_net}/omu_pe_gl.v
+  NETLIST_TARGET omu_pe_gl_netlist ARGS -GRows=4096 RUNTIME)
+omu_gls_model(Vomu_pe_gls_planted TOP omu_pe_gls NETLIST ${_gls_net}/planted/omu_pe_gl.v
+  NETLIST_TARGET omu_pe_gl_netlist ARGS -GRows=4096)
 
 add_executable(test_pe_gls test_pe_gls.cpp gls_sram.cpp)
 add_dependencies(test_pe_gls Vomu_pe_gls_model Vomu_pe_gls_planted_model)
@@ -99,3 +116,16 @@ gtest_discover_tests(test_pe_gls
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   PROPERTIES TIMEOUT 300 ENVIRONMENT "OMU_DATA=${OMU_DATA_DIR}" LABELS gls
   DISCOVERY_TIMEOUT 60)
+
+# ---------------------------------------------------------------------------------------------
+# omu_top: only on request (make gls-top, or cmake --build build --target test_top_gls)
+# ---------------------------------------------------------------------------------------------
+omu_gls_model(Vomu_top_gls TOP omu_top_gls NETLIST ${_gls_net}/top/omu_top_gl.v
+  NETLIST_TARGET omu_top_gl_netlist RUNTIME)
+add_executable(test_top_gls EXCLUDE_FROM_ALL test_top_gls.cpp gls_sram.cpp)
+add_dependencies(test_top_gls Vomu_top_gls_model)
+target_include_directories(test_top_gls PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/Vomu_top_gls_vl)
+target_link_libraries(test_top_gls PRIVATE omu_tb omu_check omu_driver omu_model omu_ref
+  ${CMAKE_CURRENT_BINARY_DIR}/Vomu_top_gls_vl/Vomu_top_gls__ALL.a
+  ${CMAKE_CURRENT_BINARY_DIR}/Vomu_top_gls_vl/libverilated.a
+  z Threads::Threads)
