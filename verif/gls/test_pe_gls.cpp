@@ -16,9 +16,10 @@
 // the memory is full (refused updates, overflow_o); then a soft reset (clr_i) in the middle of
 // an update and more updates.
 //
-// PlantedGateIsCaught: the same comparison on a netlist with one gate complemented
-// (scripts/gls_netlist.sh --plant, the net in verif/gls/CMakeLists.txt) must report a
-// difference.
+// PlantedGateIsCaught: the same stimulus through a netlist with one gate complemented
+// (scripts/gls_netlist.sh --plant, the net in verif/gls/CMakeLists.txt) must make the
+// comparison report a difference.
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -53,9 +54,6 @@ size_t window_size() {
   return v && *v ? std::strtoull(v, nullptr, 0) : size_t{OMU_GLS_WINDOW};
 }
 
-using Gls = Vomu_pe_gls;
-using Pe = PeDriver<Gls>;
-
 // The updates of scan.dat in ray semantics at 0.2 m that fall into the first-level octant of
 // the sensor origin (the first update of a ray is the origin's voxel): every ray starts in it,
 // so the free space around the sensor reaches the clamp and prunes in any window of the stream.
@@ -74,38 +72,36 @@ Key random_key_in(omu::Dice& d, int octant) {
              static_cast<uint16_t>(((octant >> 2) & 1) << 15 | (d.bits() & 0x7fff))};
 }
 
-// The comparison ran at every rising edge and found nothing.
-void expect_compared_every_cycle(omu::Dut<Gls>& dut, const std::string& replay) {
-  EXPECT_EQ(dut->gls_cycles_o, dut.cycle()) << "the comparison did not run at every edge; " << replay;
-  EXPECT_EQ(dut->gls_mismatches_o, 0u) << replay;
-}
+// What one run of the stimulus did (printed by the test).
+struct RunSummary {
+  size_t window = 0, start = 0, stream = 0, clear_at = 0, more = 0;
+  uint64_t scan_updates = 0, scan_prunes = 0, scan_expands = 0, scan_rows = 0;
+  uint64_t queries = 0, reads = 0, reads_checked = 0;
+  uint64_t block_prunes = 0, block_expands = 0, sparse = 0, refused = 0;
+};
 
-TEST(PeGls, RealScanStreamMatchesRtlAndModel) {
-  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
-  const uint64_t seed = omu::tb::seed();
+// The stimulus of the test (file comment), from `seed`, through `dut` (its netlist side),
+// with the checks against PeModel. Returns early when a check failed fatally or the
+// comparison found a difference (which the driver has reported).
+template <class M>
+void run_stimulus(omu::Dut<M>& dut, uint64_t seed, const std::vector<VoxelUpdate>& ups, int octant,
+                  RunSummary* r) {
   const std::string replay = omu::tb::replay(seed);
-  int octant = 0;
-  const std::vector<VoxelUpdate> ups = scan_octant_stream(dat, &octant);
+  omu::Dice dice(seed);
   const size_t window = std::min(window_size(), ups.size() - 1);
   ASSERT_GT(window, 0u);
-
-  omu::Dice dice(seed);
   const size_t start = dice.below(ups.size() - window);
   const omu::Pattern pat{"BothRandom", omu::Gate::percent(25), omu::Gate::percent(50)};
-
-  omu::events::set_record(false);
-  omu::gls::set_sram_seed(seed);
-  omu::Dut<Gls> dut;
-  // 9 SRAMs per side (8 banks and the prune stack), each initialised once.
-  EXPECT_EQ(omu::gls::sram_instances().size(), 18u);
-  Pe pe(dut, kRows, pat, seed ^ 0x9e3779b9);
+  PeDriver<M> pe(dut, kRows, pat, seed ^ 0x9e3779b9);
   pe.set_replay(replay);
-  const auto t0 = std::chrono::steady_clock::now();
+  auto stop = [&] { return ::testing::Test::HasFatalFailure() || dut->gls_mismatches_o != 0; };
+  r->window = window;
+  r->start = start;
+  r->stream = ups.size();
 
   // 1. The real-scan window, with queries, readbacks, one OpClear and err_clear pulses.
   std::deque<Key> recent;
-  uint64_t queries = 0, reads = 0, reads_checked = 0;
-  const size_t clear_at = window / 4 + dice.below(window / 4 + 1);
+  r->clear_at = window / 4 + dice.below(window / 4 + 1);
   for (size_t i = 0; i < window; ++i) {
     const VoxelUpdate& u = ups[start + i];
     pe.update(u.key, u.hit);
@@ -113,28 +109,30 @@ TEST(PeGls, RealScanStreamMatchesRtlAndModel) {
     if (recent.size() > 256) recent.pop_front();
     if (dice.chance(1, 48)) {  // a voxel of the last 256 updates
       pe.query(recent[dice.below(recent.size())]);
-      ++queries;
+      ++r->queries;
     }
     if (dice.chance(1, 256)) {  // anywhere in the octant (mostly unknown)
       pe.query(random_key_in(dice, octant));
-      ++queries;
+      ++r->queries;
     }
     if (dice.chance(1, 192)) {  // any word of the memory, written or not
       const uint32_t row = static_cast<uint32_t>(dice.below(kRows));
       const unsigned bank = static_cast<unsigned>(dice.below(omu::kNumBanks));
       const uint64_t w = pe.read_word(row, bank);
-      ++reads;
+      ++r->reads;
       if (row >= 1 && row < pe.model().next_unused()) {
         EXPECT_EQ(w, pe.model().word(row, bank)) << "row " << row << " bank " << bank << "; " << replay;
-        ++reads_checked;
+        ++r->reads_checked;
       }
     }
     if (dice.chance(1, 1024)) pe.pulse_err_clear();
-    if (i == clear_at) pe.clear_map();
-    if (::testing::Test::HasFatalFailure()) return;
+    if (i == r->clear_at) pe.clear_map();
+    if (stop()) return;
   }
-  const uint64_t scan_updates = dut->cnt_updates_o, scan_prunes = dut->cnt_prunes_o;
-  const uint64_t scan_expands = dut->cnt_expands_o, scan_rows = dut->rows_hwm_o;
+  r->scan_updates = dut->cnt_updates_o;
+  r->scan_prunes = dut->cnt_prunes_o;
+  r->scan_expands = dut->cnt_expands_o;
+  r->scan_rows = dut->rows_hwm_o;
 
   // 2. A dense 8^3 block beside the window's last voxel (a window of the ray stream seldom
   //    covers all 8 siblings of a node, so it seldom prunes): every voxel hit until the clamp
@@ -150,112 +148,128 @@ TEST(PeGls, RealScanStreamMatchesRtlAndModel) {
   for (int pass = 0; pass < 6; ++pass)
     for (unsigned i = 0; i < 512; ++i) {
       pe.update(in_block(i), true);
-      if (::testing::Test::HasFatalFailure()) return;
+      if (stop()) return;
     }
   pe.query(in_block(0));
   for (int i = 0; i < 64; ++i) {
     pe.update(in_block(static_cast<unsigned>(dice.below(512))), false);
     if (i % 8 == 0) pe.query(in_block(static_cast<unsigned>(dice.below(512))));
-    if (::testing::Test::HasFatalFailure()) return;
+    if (stop()) return;
   }
   pe.expect_memory_equal();
-  if (::testing::Test::HasFatalFailure()) return;
-  EXPECT_GE(dut->cnt_prunes_o - scan_prunes, 73u) << "the block did not prune fully; " << replay;  // 64 + 8 + 1
-  EXPECT_GT(dut->cnt_expands_o, scan_expands) << replay;
+  if (stop()) return;
+  r->block_prunes = dut->cnt_prunes_o - r->scan_prunes;
+  r->block_expands = dut->cnt_expands_o - r->scan_expands;
+  EXPECT_GE(r->block_prunes, 73u) << "the block did not prune fully; " << replay;  // 64 + 8 + 1
+  EXPECT_GT(r->block_expands, 0u) << replay;
   EXPECT_GT(dut->cnt_noops_o, 0u) << replay;
-  const uint64_t block_prunes = dut->cnt_prunes_o - scan_prunes;
-  const uint64_t block_expands = dut->cnt_expands_o - scan_expands;
 
   // 3. Sparse keys until the memory is full: refused updates, overflow_o, refusal events.
-  uint64_t sparse = 0;
-  while (dut->cnt_refused_o < 4 && sparse < 4 * kRows) {
+  while (dut->cnt_refused_o < 4 && r->sparse < 4 * kRows) {
     pe.update(random_key_in(dice, octant), dice.chance(1, 2));
-    ++sparse;
-    if (::testing::Test::HasFatalFailure()) return;
+    ++r->sparse;
+    if (stop()) return;
   }
   pe.expect_memory_equal();
-  if (::testing::Test::HasFatalFailure()) return;
+  if (stop()) return;
   EXPECT_GT(dut->cnt_refused_o, 0u) << replay;
   EXPECT_TRUE(dut->overflow_o) << replay;
-  const uint64_t refused = dut->cnt_refused_o;
+  r->refused = dut->cnt_refused_o;
   pe.pulse_err_clear();
   EXPECT_FALSE(dut->overflow_o) << replay;
 
   // 4. A soft reset while an update is walking, then more of the scan (compared with the
   //    RTL only: PeModel has no soft reset).
-  const size_t more = std::min<size_t>(2000, ups.size() - start - window);
-  for (size_t i = 0; i < more; ++i) {
+  r->more = std::min<size_t>(2000, ups.size() - start - window);
+  for (size_t i = 0; i < r->more; ++i) {
     pe.update(ups[start + window + i].key, ups[start + window + i].hit);
     if (i == 10) {
       dut->clr_i = 1;
       pe.cycle();
       dut->clr_i = 0;
     }
-    if (::testing::Test::HasFatalFailure()) return;
+    if (stop()) return;
   }
   pe.drain();
   pe.cycle();  // the outputs after the last edge, compared at one more edge
+}
+
+TEST(PeGls, RealScanStreamMatchesRtlAndModel) {
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const uint64_t seed = omu::tb::seed();
+  const std::string replay = omu::tb::replay(seed);
+  int octant = 0;
+  const std::vector<VoxelUpdate> ups = scan_octant_stream(dat, &octant);
+
+  omu::events::set_record(false);
+  omu::gls::set_sram_seed(seed);
+  omu::Dut<Vomu_pe_gls> dut;
+  // 9 SRAMs per side (8 banks and the prune stack), each initialised once.
+  EXPECT_EQ(omu::gls::sram_instances().size(), 18u);
+  const auto t0 = std::chrono::steady_clock::now();
+  RunSummary r;
+  run_stimulus(dut, seed, ups, octant, &r);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  expect_compared_every_cycle(dut, replay);
-  EXPECT_EQ(dut.error_count(), 0u) << replay;
   omu::events::set_record(true);
+  if (::testing::Test::HasFatalFailure()) return;
+  // The comparison ran at every rising edge and found nothing.
+  EXPECT_EQ(dut->gls_cycles_o, dut.cycle()) << "the comparison did not run at every edge; " << replay;
+  EXPECT_EQ(dut->gls_mismatches_o, 0u) << replay;
+  EXPECT_EQ(dut.error_count(), 0u) << replay;
 
   std::printf(
       "[gls] scan.dat 0.2 m octant %d: %zu updates from %zu of %zu (OpClear after %zu): %llu updates, "
       "%llu prunes, %llu expansions, %llu rows high-water; %llu queries, %llu readbacks (%llu checked "
       "against the model); the 8^3 block: %llu prunes, %llu expansions; %llu sparse updates to a full "
       "memory (%llu refused); %zu updates around a soft reset\n",
-      octant, window, start, ups.size(), clear_at + 1, (unsigned long long)scan_updates,
-      (unsigned long long)scan_prunes, (unsigned long long)scan_expands, (unsigned long long)scan_rows,
-      (unsigned long long)queries, (unsigned long long)reads, (unsigned long long)reads_checked,
-      (unsigned long long)block_prunes, (unsigned long long)block_expands, (unsigned long long)sparse, (unsigned long long)refused, more);
+      octant, r.window, r.start, r.stream, r.clear_at + 1, (unsigned long long)r.scan_updates,
+      (unsigned long long)r.scan_prunes, (unsigned long long)r.scan_expands, (unsigned long long)r.scan_rows,
+      (unsigned long long)r.queries, (unsigned long long)r.reads, (unsigned long long)r.reads_checked,
+      (unsigned long long)r.block_prunes, (unsigned long long)r.block_expands, (unsigned long long)r.sparse,
+      (unsigned long long)r.refused, r.more);
   std::printf("[gls] %llu cycles, 16 outputs of omu_pe compared at every edge: %llu cycles differ; %.1f s (%.0f cycles/s)\n",
               (unsigned long long)dut->gls_cycles_o, (unsigned long long)dut->gls_mismatches_o, secs,
               double(dut->gls_cycles_o) / secs);
 }
 
-// The planted bug: a netlist with one gate complemented must be caught by the comparison.
+// The planted bug: the same stimulus through the netlist with one gate complemented must make
+// the comparison report a difference, and the driver fail on it (its failures are intercepted
+// here and counted, so this test passes only if they happen).
 TEST(PeGls, PlantedGateIsCaught) {
   OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
   const uint64_t seed = omu::tb::seed();
   int octant = 0;
   const std::vector<VoxelUpdate> ups = scan_octant_stream(dat, &octant);
-  omu::Dice dice(seed);
-  constexpr size_t kMaxUpdates = 4000;  // 25 seeds: caught after 2 to 148 updates
-  ASSERT_GT(ups.size(), kMaxUpdates);
-  const size_t start = dice.below(ups.size() - kMaxUpdates);
 
   omu::events::set_record(false);
   omu::gls::set_sram_seed(seed);
   omu::Dut<Vomu_pe_gls_planted> dut;
-  omu::tb::drive_params(dut.model(), omu::default_params());
-  dut->req_valid_i = 0;
-  dut->rsp_ready_i = 1;
-  dut->err_clear_i = 0;
-  dut->clr_i = 0;
+  RunSummary r;
+  ::testing::TestPartResultArray failures;
   testing::internal::CaptureStdout();
-  dut.reset();
-  // The stream through the netlist's handshake, until the comparison reports a difference.
-  size_t sent = 0;
-  while (sent < kMaxUpdates && dut->gls_mismatches_o == 0) {
-    dut->req_valid_i = 1;
-    dut->req_i = omu::tb::pack_req(omu::tb::kOpUpdate, ups[start + sent].hit, ups[start + sent].key);
-    dut.eval();
-    const bool fire = dut->req_ready_o;
-    dut.tick();
-    if (fire) ++sent;
+  {
+    ::testing::ScopedFakeTestPartResultReporter intercept(
+        ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &failures);
+    try {
+      run_stimulus(dut, seed, ups, octant, &r);
+    } catch (const std::exception& e) {  // the driver throws after an RTL error in a handshake
+      std::printf("[gls] stimulus stopped: %s\n", e.what());
+    }
   }
-  dut->req_valid_i = 0;
-  dut.tick();
   std::fflush(stdout);
   const std::string out = testing::internal::GetCapturedStdout();
   omu::events::set_record(true);
   std::printf("%s", out.c_str());
-  EXPECT_GT(dut->gls_mismatches_o, 0u) << "the planted gate was not caught after " << sent << " updates";
+  EXPECT_GT(dut->gls_mismatches_o, 0u) << "the planted gate (" << OMU_GLS_PLANT << ") was not caught";
   EXPECT_TRUE(dut.error());
   EXPECT_NE(out.find("[gls] cycle "), std::string::npos) << out;
   EXPECT_NE(out.find(" differs: rtl 0x"), std::string::npos) << out;
-  std::printf("[gls] planted gate (%s) caught after %zu updates\n", OMU_GLS_PLANT, sent);
+  ASSERT_GT(failures.size(), 0) << "the driver did not fail on the difference";
+  EXPECT_NE(std::string(failures.GetTestPartResult(0).message()).find("assertion failed in the RTL"),
+            std::string::npos)
+      << failures.GetTestPartResult(0).message();
+  std::printf("[gls] planted gate (%s): caught, %d driver failure(s) intercepted, %llu cycles simulated\n",
+              OMU_GLS_PLANT, failures.size(), (unsigned long long)dut->gls_cycles_o);
 }
 
 }  // namespace
