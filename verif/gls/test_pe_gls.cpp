@@ -10,11 +10,12 @@
 // bit-exact PeModel.
 //
 // Stimulus (one seed, omu::tb::seed()): a window of the real-scan stream (the embedded
-// scan.dat, ray semantics at 0.2 m, the updates of its busiest first-level octant, the start
-// of the window drawn from the seed) under random source idles and sink stalls, with queries
-// and node-word readbacks mixed in, one OpClear and err_clear pulses; then sparse keys until
-// the memory is full (refused updates, overflow_o); then a soft reset (clr_i) in the middle of
-// an update and more updates.
+// scan.dat, ray semantics at 0.2 m, the updates in the first-level octant of the sensor
+// origin, the start of the window drawn from the seed) under random source idles and sink
+// stalls, with queries and node-word readbacks mixed in, one OpClear and err_clear pulses;
+// then a dense 8x8x8 block (prunes, no-ops, expansions); then sparse keys until the memory
+// is full (refused updates, overflow_o); then a soft reset (clr_i) in the middle of an update
+// and more updates.
 //
 // PlantedGateIsCaught: the same stimulus through a netlist with one gate complemented
 // (scripts/gls_netlist.sh --plant, the net in verif/gls/CMakeLists.txt) must make the
@@ -56,7 +57,7 @@ size_t window_size() {
 
 // The updates of scan.dat in ray semantics at 0.2 m that fall into the first-level octant of
 // the sensor origin (the first update of a ray is the origin's voxel): every ray starts in it,
-// so the free space around the sensor reaches the clamp and prunes in any window of the stream.
+// so every part of the scan has updates there.
 std::vector<VoxelUpdate> scan_octant_stream(const std::string& dat, int* octant) {
   const auto all = omu::ref::ray_updates(omu::ref::load_scan_dat(dat), kRes, -1, -1, 0);
   *octant = all.empty() ? 0 : int(omu::child_index(all.front().key, 0));
