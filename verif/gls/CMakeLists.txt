@@ -58,12 +58,18 @@ if(CCACHE_PROGRAM)
 endif()
 
 # omu_gls_model(<prefix> TOP <wrapper> NETLIST <file> NETLIST_TARGET <target> [ARGS ...]
-#               [RUNTIME]): verilates the wrapper verif/gls/<wrapper>.sv over <file> into
-# <prefix>_vl/<prefix>__ALL.a, with RUNTIME also the Verilator run-time library
+#               [RUNTIME] [OWN_JOBS]): verilates the wrapper verif/gls/<wrapper>.sv over <file>
+# into <prefix>_vl/<prefix>__ALL.a, with RUNTIME also the Verilator run-time library
 # <prefix>_vl/libverilated.a (make -f verilated_lib.mk; one per executable); target
-# <prefix>_model builds them, after <target> (the netlist).
+# <prefix>_model builds them, after <target> (the netlist). Verilator's make inherits the
+# build's MAKEFLAGS and then compiles one file at a time ("jobserver unavailable: using
+# -j1"); OWN_JOBS drops them, so it runs its 2 jobs (for a model built on its own).
 function(omu_gls_model prefix)
-  cmake_parse_arguments(M "RUNTIME" "TOP;NETLIST;NETLIST_TARGET" "ARGS" ${ARGN})
+  cmake_parse_arguments(M "RUNTIME;OWN_JOBS" "TOP;NETLIST;NETLIST_TARGET" "ARGS" ${ARGN})
+  set(_unset "")
+  if(M_OWN_JOBS)
+    set(_unset --unset=MAKEFLAGS --unset=MFLAGS --unset=MAKELEVEL)
+  endif()
   set(_vdir ${CMAKE_CURRENT_BINARY_DIR}/${prefix}_vl)
   set(_rt_out "")
   set(_rt_cmd "")
@@ -78,7 +84,7 @@ function(omu_gls_model prefix)
       ${CMAKE_CURRENT_SOURCE_DIR}/${M_TOP}.sv)
   add_custom_command(
     OUTPUT ${_vdir}/${prefix}__ALL.a ${_vdir}/${prefix}.h ${_rt_out}
-    COMMAND ${CMAKE_COMMAND} -E env CCACHE_NOHASHDIR=1 CCACHE_BASEDIR=${CMAKE_BINARY_DIR}
+    COMMAND ${CMAKE_COMMAND} -E env ${_unset} CCACHE_NOHASHDIR=1 CCACHE_BASEDIR=${CMAKE_BINARY_DIR}
             CCACHE_SLOPPINESS=time_macros,include_file_mtime,include_file_ctime
             ${OMU_VERILATOR} --cc --build -j 2 --prefix ${prefix} --Mdir ${_vdir}
             --top-module ${M_TOP} ${M_ARGS}
@@ -121,7 +127,7 @@ gtest_discover_tests(test_pe_gls
 # omu_top: only on request (make gls-top, or cmake --build build --target test_top_gls)
 # ---------------------------------------------------------------------------------------------
 omu_gls_model(Vomu_top_gls TOP omu_top_gls NETLIST ${_gls_net}/top/omu_top_gl.v
-  NETLIST_TARGET omu_top_gl_netlist RUNTIME)
+  NETLIST_TARGET omu_top_gl_netlist RUNTIME OWN_JOBS)
 add_executable(test_top_gls EXCLUDE_FROM_ALL test_top_gls.cpp gls_sram.cpp)
 add_dependencies(test_top_gls Vomu_top_gls_model)
 target_include_directories(test_top_gls PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/Vomu_top_gls_vl)
