@@ -11,8 +11,8 @@
 #   make export-filelist   the RTL file list for another tool (docs/integration.md)
 #   make gls     gate-level simulation of omu_pe over the whole real-scan octant (long; ctest
 #                runs a 40,000-update window of it: verif/gls/, docs/verification.md)
-#   make gls-top gate-level simulation of omu_top on points of the embedded scan (long: the
-#                netlist alone takes Yosys ~10 minutes; not in make or make test)
+#   make gls-top gate-level simulation of omu_top on points of the embedded scan (long: Yosys
+#                ~10 minutes, the model ~35 minutes of CPU to compile; not in make or make test)
 #   make bench   benchmarks on the paper's environments (long; never part of make test):
 #                writes docs/performance.md and docs/perf/*.png (scripts/bench.sh)
 #   make clean   remove build/
