@@ -9,8 +9,10 @@
 #   1. scripts/synth.sh OUTDIR/synth TOP:generic: the generic flow of `make synth`, with all
 #      of its checks (source check, parse check, big-memory and latch checks, check -assert,
 #      scc); -DOMU_SRAM_BLACKBOX, each SRAM one omu_sram_1rw_macro black-box cell. Its netlist
-#      (OUTDIR/synth/TOP_generic.json, written right after synthesis) is what make synth
-#      reports for TOP, so what is simulated is exactly what make synth reports.
+#      (OUTDIR/synth/TOP_generic.json, written right after synthesis) is the one that flow
+#      reports on: for omu_top, the netlist of make synth itself. (make synth runs no generic
+#      flow of omu_pe alone; the omu_pe inside its omu_top run is synthesized by the same
+#      passes in another context and may differ by a few cells: docs/verification.md.)
 #   2. Yosys reads that netlist back, flattens it (as the generic flow does after writing it),
 #      renames TOP to TOP_gl, so that it can sit beside the RTL TOP in one simulation, and
 #      writes OUTDIR/TOP_gl.v (write_verilog -noattr). The SRAMs stay omu_sram_1rw_macro
