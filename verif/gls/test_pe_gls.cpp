@@ -79,6 +79,7 @@ struct RunSummary {
   uint64_t scan_updates = 0, scan_prunes = 0, scan_expands = 0, scan_rows = 0;
   uint64_t queries = 0, reads = 0, reads_checked = 0;
   uint64_t block_prunes = 0, block_expands = 0, sparse = 0, refused = 0;
+  bool block_cleared = false;  // an OpClear before the block (the window filled the memory)
 };
 
 // The stimulus of the test (file comment), from `seed`, through `dut` (its netlist side),
@@ -139,6 +140,9 @@ void run_stimulus(omu::Dut<M>& dut, uint64_t seed, const std::vector<VoxelUpdate
   //    covers all 8 siblings of a node, so it seldom prunes): every voxel hit until the clamp
   //    (prunes cascading over three levels, then no-ops on the pruned node), then misses at
   //    random voxels inside (expansions).
+  // A long window can leave the memory (nearly) full; the block needs about 90 new rows.
+  r->block_cleared = dut->rows_used_o + 256 > kRows;
+  if (r->block_cleared) pe.clear_map();
   const Key last = ups[start + window - 1].key;
   const Key base{static_cast<uint16_t>(last.x & ~7u), static_cast<uint16_t>(last.y & ~7u),
                  static_cast<uint16_t>(last.z & ~7u)};
@@ -221,12 +225,12 @@ TEST(PeGls, RealScanStreamMatchesRtlAndModel) {
   std::printf(
       "[gls] scan.dat 0.2 m octant %d: %zu updates from %zu of %zu (OpClear after %zu): %llu updates, "
       "%llu prunes, %llu expansions, %llu rows high-water; %llu queries, %llu readbacks (%llu checked "
-      "against the model); the 8^3 block: %llu prunes, %llu expansions; %llu sparse updates to a full "
-      "memory (%llu refused); %zu updates around a soft reset\n",
+      "against the model); the 8^3 block%s: %llu prunes, %llu expansions; %llu sparse updates to a "
+      "full memory (%llu refused); %zu updates around a soft reset\n",
       octant, r.window, r.start, r.stream, r.clear_at + 1, (unsigned long long)r.scan_updates,
       (unsigned long long)r.scan_prunes, (unsigned long long)r.scan_expands, (unsigned long long)r.scan_rows,
       (unsigned long long)r.queries, (unsigned long long)r.reads, (unsigned long long)r.reads_checked,
-      (unsigned long long)r.block_prunes, (unsigned long long)r.block_expands, (unsigned long long)r.sparse,
+      r.block_cleared ? " (after an OpClear: the memory was full)" : "", (unsigned long long)r.block_prunes, (unsigned long long)r.block_expands, (unsigned long long)r.sparse,
       (unsigned long long)r.refused, r.more);
   std::printf("[gls] %llu cycles, 16 outputs of omu_pe compared at every edge: %llu cycles differ; %.1f s (%.0f cycles/s)\n",
               (unsigned long long)dut->gls_cycles_o, (unsigned long long)dut->gls_mismatches_o, secs,
