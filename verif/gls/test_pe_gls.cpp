@@ -169,17 +169,19 @@ void run_stimulus(omu::Dut<M>& dut, uint64_t seed, const std::vector<VoxelUpdate
   EXPECT_GT(r->block_expands, 0u) << replay;
   EXPECT_GT(dut->cnt_noops_o, 0u) << replay;
 
-  // 3. Sparse keys until the memory is full: refused updates, overflow_o, refusal events.
-  while (dut->cnt_refused_o < 4 && r->sparse < 4 * kRows) {
+  // 3. Sparse keys until the memory is full: refused updates, overflow_o, refusal events
+  //    (4 refusals in this part; a long window may have had refusals of its own).
+  const uint64_t refused_before = dut->cnt_refused_o;
+  while (dut->cnt_refused_o < refused_before + 4 && r->sparse < 4 * kRows) {
     pe.update(random_key_in(dice, octant), dice.chance(1, 2));
     ++r->sparse;
     if (stop()) return;
   }
   pe.expect_memory_equal();
   if (stop()) return;
-  EXPECT_GT(dut->cnt_refused_o, 0u) << replay;
+  EXPECT_GE(dut->cnt_refused_o, refused_before + 4) << replay;  // one more may be in flight
   EXPECT_TRUE(dut->overflow_o) << replay;
-  r->refused = dut->cnt_refused_o;
+  r->refused = dut->cnt_refused_o - refused_before;
   pe.pulse_err_clear();
   EXPECT_FALSE(dut->overflow_o) << replay;
 
