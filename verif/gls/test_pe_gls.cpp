@@ -187,9 +187,11 @@ void run_stimulus(omu::Dut<M>& dut, uint64_t seed, const std::vector<VoxelUpdate
 
   // 4. A soft reset while an update is walking, then more of the scan (compared with the
   //    RTL only: PeModel has no soft reset).
-  r->more = std::min<size_t>(2000, ups.size() - start - window);
+  //    The updates after the window, from the stream's start again if the window ends it.
+  r->more = 2000;
   for (size_t i = 0; i < r->more; ++i) {
-    pe.update(ups[start + window + i].key, ups[start + window + i].hit);
+    const VoxelUpdate& u = ups[(start + window + i) % ups.size()];
+    pe.update(u.key, u.hit);
     if (i == 10) {
       dut->clr_i = 1;
       pe.cycle();
