@@ -33,6 +33,21 @@ find_package(Threads REQUIRED)
 # Verilated models run single-threaded: --threads 2 is far slower on 2 cores.
 set(VL_THREADS 1 CACHE STRING "Verilator model threads")
 
+# OMU_COVERAGE (make coverage, scripts/coverage.sh, docs/coverage.md; its own build directory,
+# build-cov): every verilated model gets --coverage (line, toggle, user), the coverage waivers
+# (verif/cov/omu_cov.vlt) and the cover-point modules bound into the RTL blocks (verif/cov/);
+# each Dut writes its counts to $OMU_COVERAGE_DIR (harness/include/omu/sim/dut.h).
+option(OMU_COVERAGE "Verilate every model with coverage and the cover points of verif/cov" OFF)
+set(OMU_COV_VLT "")
+set(OMU_COV_SOURCES "")
+set(OMU_COV_ARGS "")
+if(OMU_COVERAGE)
+  set(OMU_COV_VLT ${CMAKE_SOURCE_DIR}/verif/cov/omu_cov.vlt)
+  set(OMU_COV_ARGS -I${CMAKE_SOURCE_DIR}/verif/cov)
+  file(GLOB OMU_COV_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verif/cov/*.sv)
+  list(SORT OMU_COV_SOURCES)
+endif()
+
 # ---------------------------------------------------------------------------------------------
 # The RTL file list (rtl/omu.f) is the one source of truth for lint, synthesis and simulation.
 # ---------------------------------------------------------------------------------------------
@@ -78,15 +93,19 @@ function(omu_verilate target)
     target_compile_definitions(${target} PRIVATE OMU_PARAM_${_upper}=${_value})
     set_property(TARGET ${target} PROPERTY OMU_PARAM_${_upper} ${_value})
   endforeach()
-  verilate(${target}
+  set(_cov "")
+  if(OMU_COVERAGE)
+    set(_cov COVERAGE)
+  endif()
+  verilate(${target} ${_cov}
     TOP_MODULE ${OV_TOP}
     PREFIX ${OV_PREFIX}
-    SOURCES ${CMAKE_SOURCE_DIR}/lint/omu.vlt ${OMU_RTL_SOURCES} ${OV_RTL}
+    SOURCES ${CMAKE_SOURCE_DIR}/lint/omu.vlt ${OMU_COV_VLT} ${OMU_RTL_SOURCES} ${OV_RTL} ${OMU_COV_SOURCES}
     INCLUDE_DIRS ${OMU_RTL_INCDIRS}
     TRACE_FST
     THREADS ${VL_THREADS}
     DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${target}_vl
-    VERILATOR_ARGS --assert -Wall --x-assign unique --x-initial unique --trace-structs ${_gargs} ${OV_ARGS})
+    VERILATOR_ARGS --assert -Wall --x-assign unique --x-initial unique --trace-structs ${_gargs} ${OMU_COV_ARGS} ${OV_ARGS})
 endfunction()
 
 # ---------------------------------------------------------------------------------------------

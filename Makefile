@@ -11,6 +11,8 @@
 #   make export-filelist   the RTL file list for another tool (docs/integration.md)
 #   make bench   benchmarks on the paper's environments (long; never part of make test):
 #                writes docs/performance.md and docs/perf/*.png (scripts/bench.sh)
+#   make coverage  testbenches with Verilator coverage in build-cov/, ctest, line/toggle/cover-point
+#                report (scripts/coverage.sh, docs/coverage.md; long, never part of make test)
 #   make clean   remove build/
 
 BUILD   ?= build
@@ -18,11 +20,12 @@ JOBS    ?= $(shell nproc)
 CTEST_ARGS ?=
 
 # Debian 12 packages. Keep in sync with docs/ (README "Set up"). z3: make formal; opensta: the
-# SDC check (ctest checks.sta_asic_sdc); nlohmann-json3-dev, libcli11-dev: omu-sim's JSON and flags.
+# SDC check (ctest checks.sta_asic_sdc); nlohmann-json3-dev, libcli11-dev: omu-sim's JSON and flags;
+# lcov: make coverage.
 DEB_PKGS := build-essential cmake ccache python3 bzip2 \
             verilator yosys z3 opensta gtkwave \
             liboctomap-dev octomap-tools libpcl-dev libfmt-dev libgtest-dev \
-            nlohmann-json3-dev libcli11-dev
+            nlohmann-json3-dev libcli11-dev lcov
 
 # Top modules linted on their own, in file-list order.
 TOPS := omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu_core omu_top
@@ -49,7 +52,7 @@ FILELIST_OUT ?= $(BUILD)/omu_$(FILELIST_SRAM).$(if $(filter tcl-vivado,$(FILELIS
 VERILATOR ?= verilator
 LINT_FLAGS := --lint-only -Wall --assert lint/omu.vlt -f rtl/omu.f
 
-.PHONY: all build deps test lint synth formal export-filelist bench clean
+.PHONY: all build deps test lint synth formal export-filelist bench coverage clean
 
 all: build
 
@@ -94,6 +97,11 @@ export-filelist:
 
 bench: $(BUILD)/CMakeCache.txt
 	scripts/bench.sh $(BUILD)
+
+# Its own build directory (-DOMU_COVERAGE=ON), so build/ is untouched.
+COV_BUILD ?= build-cov
+coverage:
+	JOBS=$(JOBS) scripts/coverage.sh $(COV_BUILD)
 
 clean:
 	rm -rf $(BUILD)

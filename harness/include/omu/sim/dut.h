@@ -10,6 +10,12 @@
 // error_count(). Verilator's random initial state is seeded from the run seed
 // (omu::run_defaults().rand_seed, omu/sim/run.h), so a run seed replays the initial state too.
 //
+// Coverage builds (cmake -DOMU_COVERAGE=ON, make coverage, docs/coverage.md): Verilator defines
+// VM_COVERAGE=1 for the sources of a target verilated with --coverage, and the destructor then
+// writes this Dut's line, toggle and cover-point counts to a file of its own,
+// $OMU_COVERAGE_DIR/<executable>-<pid>-<n>.dat (default directory ./coverage), which
+// scripts/coverage.sh merges. Other builds compile none of it.
+//
 // Timing convention: a testbench sets inputs, may call eval() to settle combinational
 // outputs (e.g. a ready that depends on valid), then calls tick(). tick() produces one
 // rising edge at which the flops sample the inputs; after tick() the outputs show the
@@ -29,7 +35,27 @@
 #include "omu/sim/events.h"
 #include "omu/sim/run.h"
 
+#if VM_COVERAGE
+#include <unistd.h>
+#include <verilated_cov.h>
+#endif
+
 namespace omu {
+
+#if VM_COVERAGE
+// The coverage file of the next Dut of this process: <dir>/<executable>-<pid>-<n>.dat, where n
+// counts the Duts of the process (one test process may build several).
+inline std::string coverage_file_name() {
+  static unsigned n = 0;
+  std::filesystem::path dir = "coverage";
+  if (const char* d = std::getenv("OMU_COVERAGE_DIR"); d && *d) dir = d;
+  std::error_code ec;
+  std::string exe = std::filesystem::read_symlink("/proc/self/exe", ec).filename().string();
+  if (ec || exe.empty()) exe = "sim";
+  std::filesystem::create_directories(dir);
+  return (dir / (exe + "-" + std::to_string(::getpid()) + "-" + std::to_string(n++) + ".dat")).string();
+}
+#endif
 
 template <class Model>
 class Dut {
@@ -58,6 +84,9 @@ class Dut {
     events::bind_cycle_counter(nullptr);
     model_->final();
     stop_trace();
+#if VM_COVERAGE
+    ctx_->coveragep()->write(coverage_file_name().c_str());
+#endif
   }
 
   Model* operator->() { return model_.get(); }
