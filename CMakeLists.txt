@@ -44,6 +44,11 @@ set(OMU_COV_ARGS "")
 if(OMU_COVERAGE)
   set(OMU_COV_VLT ${CMAKE_SOURCE_DIR}/verif/cov/omu_cov.vlt)
   set(OMU_COV_ARGS -I${CMAKE_SOURCE_DIR}/verif/cov)
+  # The coverage models are several times the C++ of the normal ones (a counter per line,
+  # branch and toggle bit): compile their slow path (construction) with -O0 and the rest with
+  # -O1, both without debug info, which more than halves the build on the project's 2 cores.
+  set(OMU_COV_OPT_SLOW -O0 -g0)
+  set(OMU_COV_OPT_FAST -O1 -g0)
   file(GLOB OMU_COV_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verif/cov/*.sv)
   list(SORT OMU_COV_SOURCES)
 endif()
@@ -95,7 +100,7 @@ function(omu_verilate target)
   endforeach()
   set(_cov "")
   if(OMU_COVERAGE)
-    set(_cov COVERAGE)
+    set(_cov COVERAGE OPT_SLOW ${OMU_COV_OPT_SLOW} OPT_FAST ${OMU_COV_OPT_FAST})
   endif()
   verilate(${target} ${_cov}
     TOP_MODULE ${OV_TOP}
@@ -127,6 +132,7 @@ include(GoogleTest)
 function(omu_add_tb name)
   cmake_parse_arguments(TB "" "TOP;TIMEOUT" "SOURCES;PARAMS;ARGS;RTL;LIBS" ${ARGN})
   add_executable(${name} ${TB_SOURCES})
+  set_property(GLOBAL APPEND PROPERTY OMU_TB_TARGETS ${name})
   target_link_libraries(${name} PRIVATE omu_tb ${TB_LIBS})
   omu_verilate(${name} TOP ${TB_TOP} PREFIX V${TB_TOP} PARAMS ${TB_PARAMS} ARGS ${TB_ARGS} RTL ${TB_RTL})
   if(NOT TB_TIMEOUT)
@@ -141,6 +147,13 @@ endfunction()
 set(OMU_DATA_DIR ${CMAKE_SOURCE_DIR}/../shared/data CACHE PATH "Directory with the shared real datasets")
 
 add_subdirectory(verif)
+
+# make coverage builds only the testbenches (omu_coverage_tbs: every omu_add_tb target), not
+# omu-sim, the tools and the host tests, which add no RTL coverage of their own.
+if(OMU_COVERAGE)
+  get_property(_omu_tbs GLOBAL PROPERTY OMU_TB_TARGETS)
+  add_custom_target(omu_coverage_tbs DEPENDS ${_omu_tbs})
+endif()
 
 # Checks of files no testbench compiles (SRAM example, SDC, docs paths): label `checks`.
 include(cmake/checks.cmake)

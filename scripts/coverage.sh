@@ -13,8 +13,7 @@
 #   3. run ctest there with OMU_COVERAGE_DIR=BUILD_DIR/coverage/dat: every Dut of every test
 #      process writes one .dat file (harness/include/omu/sim/dut.h). Not run: the labels
 #      `checks` and `formal` (no verilated model of this build) and COV_CTEST_EXCLUDE (a ctest
-#      -E regex; default: the tests of executables without a verilated model, which add no
-#      RTL coverage)
+#      -E regex; default DEFAULT_EXCLUDE below)
 #   4. verilator_coverage --write merged.dat and --write-info coverage.info; the line points
 #      alone (line.info) through lcov --summary / --list: the per-file line table; the toggle
 #      points and the cover points through scripts/coverage_report.py; an annotated copy of
@@ -30,10 +29,14 @@ BUILD=${1:-build-cov}
 case "$BUILD" in /*) ;; *) BUILD="$ROOT/$BUILD" ;; esac
 JOBS=${JOBS:-$(nproc)}
 MIN_LINE=${COV_MIN_LINE:-95}
-# The test suites of executables with no verilated model (test_ray_vs_octomap,
-# test_ray_exact, test_map_export, test_mmio, test_octomap_ref, test_readers, test_scangen)
-# and the register-generator check: they add no RTL coverage.
-DEFAULT_EXCLUDE='(^|/)(RayVsOctomap|RayKeys|RayMaxRange|RayModel|RaySoftFloat|RayExact|RayExactRes|MapExport|Mmio|CompareLeaves|LoaderErrors|Loaders|RayUpdates|Reference|PcdPly|Readers|ReadersBadInput|ScanGen)\.|^regmap_generated_files_up_to_date$'
+# Only the testbenches are built (target omu_coverage_tbs, CMakeLists.txt): the tests of the
+# other executables are not run. Those without a verilated model (test_ray_vs_octomap,
+# test_ray_exact, test_map_export, test_mmio, test_octomap_ref, test_readers, test_scangen,
+# the register-generator check) add no RTL coverage; test_omu_sim and test_replay run omu-sim
+# and test_top, a second verilated omu_top (the longest compile of this build) and a repeat of
+# test_top's TopReplay.Fingerprint. Their ctest entries are <target>_NOT_BUILT in a fresh
+# build directory, or the suites below in one where they were built.
+DEFAULT_EXCLUDE='(^|/)(RayVsOctomap|RayKeys|RayMaxRange|RayModel|RaySoftFloat|RayExact|RayExactRes|MapExport|Mmio|CompareLeaves|LoaderErrors|Loaders|RayUpdates|Reference|PcdPly|Readers|ReadersBadInput|ScanGen|OmuSim|ReplayTest)\.|^regmap_generated_files_up_to_date$|_NOT_BUILT$'
 EXCLUDE=${COV_CTEST_EXCLUDE:-$DEFAULT_EXCLUDE}
 COV="$BUILD/coverage"
 REPORT="$COV/report"
@@ -53,7 +56,7 @@ done
 
 echo "== coverage: build $BUILD (-DOMU_COVERAGE=ON)"
 cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMU_COVERAGE=ON >/dev/null || exit 1
-cmake --build "$BUILD" -j "$JOBS" || exit 1
+cmake --build "$BUILD" -j "$JOBS" --target omu_coverage_tbs || exit 1
 built=$(date +%s)
 
 echo "== coverage: ctest (excluded: labels checks, formal; -E '$EXCLUDE')"

@@ -7,6 +7,8 @@ Verilator coverage file (verilator_coverage --write).
   coverage_report.py MERGED.dat --root REPO --out DIR [--min-line 95]
 
 Writes into DIR:
+  union.dat              MERGED.dat with one point per source location and kind, summed over
+                         the models and parameterizations that verilated it (below)
   line.dat, toggle.dat   the line (block and branch) points and the toggle points of
                          MERGED.dat, each a coverage file of its own (for
                          verilator_coverage --write-info, so lcov sees one kind at a time)
@@ -46,6 +48,28 @@ def parse(path):
     return points
 
 
+def union(points):
+    """One point per source location and kind, summed over the models and parameterizations:
+    Verilator names a module's page after its parameters (omu_fifo__D4_W33) and keeps the
+    hierarchy (h), so one RTL line verilated in several configurations is several points. A
+    line counts as covered when any configuration reached it."""
+    merged = collections.OrderedDict()
+    for fields, count, _ in points:
+        f = dict(fields)
+        f.pop("h", None)
+        if "page" in f:
+            typ, _, mod = f["page"].partition("/")
+            f["page"] = typ + "/" + re.sub(r"__.*$", "", mod)
+        key = tuple(f.items())
+        merged[key] = merged.get(key, 0) + count
+    out = []
+    for key, count in merged.items():
+        fields = dict(key)
+        text = "".join(f"\x01{k}\x02{v}" for k, v in key)
+        out.append((fields, count, f"C '{text}' {count}\n"))
+    return out
+
+
 def kind(fields):
     page = fields.get("page", "")
     return page.split("/", 1)[0]  # v_line, v_branch, v_toggle, v_user
@@ -69,8 +93,12 @@ def main():
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
 
-    points = parse(args.merged)
+    points = union(parse(args.merged))
     header = "# SystemC::Coverage-3\n"
+    with open(os.path.join(args.out, "union.dat"), "w", encoding="utf-8", errors="surrogateescape") as fu:
+        fu.write(header)
+        for _, _, raw in points:
+            fu.write(raw)
     with open(os.path.join(args.out, "line.dat"), "w", encoding="utf-8", errors="surrogateescape") as fl, \
          open(os.path.join(args.out, "toggle.dat"), "w", encoding="utf-8", errors="surrogateescape") as ft:
         fl.write(header)
@@ -113,13 +141,34 @@ def main():
             tot[s][1] += d[s][1]
         lines.append(f"| `{f}` | {d['line'][0]} / {d['line'][1]} | {pct(*d['line'])} | "
                      f"{d['toggle'][0]} / {d['toggle'][1]} | {pct(*d['toggle'])} |")
+    for dirpath, _, names in sorted(os.walk(os.path.join(args.root, "rtl"))):
+        for name in sorted(names):
+            f = rel(os.path.join(dirpath, name), args.root)
+            if name.endswith(".sv") and f not in per_file and "/examples/" not in f:
+                lines.append(f"| `{f}` | no points (no code, or in no model) | - | - | - |")
     lines.append(f"| total | {tot['line'][0]} / {tot['line'][1]} | {pct(*tot['line'])} | "
                  f"{tot['toggle'][0]} / {tot['toggle'][1]} | {pct(*tot['toggle'])} |")
     with open(os.path.join(args.out, "points.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
 
-    # Cover points
+    # Cover points: every OMU_COVER of verif/cov/ is listed, also one whose module no
+    # testbench instantiated (it is in no coverage file: count 0, "in no model").
+    seen = {(re.sub(r"__.*$", "", c[0]), c[1]) for c in covers}
+    cov_dir = os.path.join(args.root, "verif", "cov")
+    for name in sorted(os.listdir(cov_dir)) if os.path.isdir(cov_dir) else []:
+        if not name.endswith(".sv"):
+            continue
+        mod = None
+        with open(os.path.join(cov_dir, name)) as src:
+            for lineno, text in enumerate(src, 1):
+                m = re.match(r"\s*module\s+(\w+)", text)
+                if m:
+                    mod = m.group(1)
+                m = re.match(r"\s*`OMU_COVER\((\w+)\s*,", text)
+                if m and mod and (mod, m.group(1)) not in seen:
+                    covers.append((mod + " (in no model)", m.group(1), "verif/cov/" + name, lineno, 0))
+    covers = [(re.sub(r"__.*$", "", c[0]),) + tuple(c[1:]) for c in covers]
     covers.sort(key=lambda c: (c[4] != 0, c[0], c[3]))
     zero = [c for c in covers if c[4] == 0]
     out = [f"{len(covers)} cover points, {len(covers) - len(zero)} covered, {len(zero)} not covered", "",

@@ -57,10 +57,16 @@ using omu::raytest::rand_f32;
 
 namespace {
 
-// The combinational units have no clock: a bare context and model instead of omu::Dut.
+// The combinational units have no clock: a bare context and model instead of omu::Dut (which
+// a coverage build's counts are written from, as a Dut's are: omu/sim/dut.h).
 struct Comb {
   Comb() : ctx(std::make_unique<VerilatedContext>()), model(std::make_unique<V>(ctx.get(), "TOP")) {}
-  ~Comb() { model->final(); }
+  ~Comb() {
+    model->final();
+#if VM_COVERAGE
+    ctx->coveragep()->write(omu::coverage_file_name().c_str());
+#endif
+  }
   V* operator->() { return model.get(); }
   void eval() { model->eval(); }
   std::unique_ptr<VerilatedContext> ctx;
@@ -180,5 +186,88 @@ TEST(OMU_RAY_UNIT_SUITE, MatchesModelAndHost) {
               (unsigned long long)c.bad);
   EXPECT_EQ(c.bad, 0u);
 }
+
+#if OMU_RAY_UNIT == OMU_UNIT_FLESQ
+// m with a significand below sqrt(2) (m * m below 2 in the significand, the normalization
+// step of the square) and s at m * m and its float neighbours, against the model and the host.
+TEST(OMU_RAY_UNIT_SUITE, SquaresOfSmallSignificands) {
+  Comb dut;
+  Counter c;
+  const float sigs[] = {1.0f, 1.0000001f, 1.1f, 1.25f, 1.3f, 1.4142f, 1.4143f, 1.5f, 1.99f};
+  const int exps[] = {-60, -3, 0, 1, 5, 20, 60};
+  for (float sig : sigs) {
+    for (int e : exps) {
+      const float mf = std::ldexp(sig, e);
+      const uint32_t m = f32_bits(mf);
+      const uint32_t sq = f32_bits(mf * mf);
+      for (int d = -2; d <= 2; ++d) {
+        const uint32_t s = uint32_t(int64_t(sq) + d);
+        dut->s_i = s;
+        dut->m_i = m;
+        dut.eval();
+        const bool model = sf::le_square(s, m);
+        const bool host = std::sqrt(double(f32_from_bits(s))) <= double(f32_from_bits(m));
+        c.check(bool(dut->le_o) == model && model == host, "s=" + hex(s) + " m=" + hex(m));
+      }
+    }
+  }
+  std::printf("[ray] unit %d: %llu squares, %llu mismatches\n", OMU_RAY_UNIT, (unsigned long long)c.n,
+              (unsigned long long)c.bad);
+  EXPECT_EQ(c.bad, 0u);
+}
+#endif
+
+#if OMU_RAY_UNIT == OMU_UNIT_FDIV || OMU_RAY_UNIT == OMU_UNIT_FSQRT
+// clr_i in the middle of an operation: at the next edge the unit is in its reset state
+// (busy_o low, y_o 0), and the next operation after it is exact again.
+TEST(OMU_RAY_UNIT_SUITE, ClearWhileBusyReturnsToReset) {
+  const uint64_t seed = omu::tb::seed(0x0c1e);
+  omu::raytest::Rng r(seed);
+  omu::Dut<V> dut;
+  dut->start_i = 0;
+  dut->clr_i = 0;
+  dut.reset();
+  for (int i = 0; i < 200; ++i) {
+    // Finite, non-zero, positive operands keep the unit busy for its full iteration count.
+    const uint32_t a = 0x3f800000u | (uint32_t(r()) & 0x007fffffu);
+    const uint32_t b = 0x40000000u | (uint32_t(r()) & 0x007fffffu);
+    dut->a_i = a;
+#if OMU_RAY_UNIT == OMU_UNIT_FDIV
+    dut->b_i = b;
+#endif
+    dut->start_i = 1;
+    dut.tick();
+    dut->start_i = 0;
+    const unsigned wait = 1 + unsigned(r() % 20);
+    for (unsigned k = 0; k < wait; ++k) dut.tick();
+    ASSERT_TRUE(dut->busy_o) << "operation " << i << " finished before the clear (" << wait << " cycles)";
+    dut->clr_i = 1;
+    dut.tick();
+    dut->clr_i = 0;
+    EXPECT_FALSE(dut->busy_o) << "operation " << i;
+    EXPECT_EQ(uint32_t(dut->y_o), 0u) << "operation " << i;
+    // The next operation runs to its exact result.
+    dut->a_i = b;
+#if OMU_RAY_UNIT == OMU_UNIT_FDIV
+    dut->b_i = a;
+#endif
+    dut->start_i = 1;
+    dut.tick();
+    dut->start_i = 0;
+    unsigned cycles = 1;
+    while (dut->busy_o && cycles < 100) {
+      dut.tick();
+      ++cycles;
+    }
+#if OMU_RAY_UNIT == OMU_UNIT_FDIV
+    const uint32_t model = sf::div(b, a);
+#else
+    const uint32_t model = sf::sqrt(b);
+#endif
+    EXPECT_EQ(uint32_t(dut->y_o), model) << "a=" << hex(b) << " b=" << hex(a) << " after a clear";
+  }
+  EXPECT_FALSE(dut.error());
+}
+#endif
 
 }  // namespace
