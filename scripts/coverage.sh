@@ -21,7 +21,8 @@
 # Everything goes to BUILD_DIR/coverage/ (report/ holds the tables). Environment: JOBS (build
 # and ctest parallelism, default nproc), COV_CTEST_EXCLUDE, COV_CTEST_ARGS (more ctest options),
 # COV_MIN_LINE (default 95: the script exits 1 when an RTL file with line points is below it
-# or a cover point is not covered; the report is written either way).
+# or a cover point is not covered; the report is written either way), COV_REPORT_ONLY=1 (skip
+# lint, build and ctest: only merge and report the .dat files already in coverage/dat).
 set -uo pipefail
 
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -48,6 +49,12 @@ done
 start=$(date +%s)
 status=0
 
+if [ "${COV_REPORT_ONLY:-0}" = 1 ]; then
+  # Only the report, from the .dat files already in BUILD_DIR/coverage/dat (e.g. of tests run
+  # by hand with OMU_COVERAGE_DIR set, or of an earlier run).
+  built=$start
+  tested=$start
+else
 echo "== coverage: lint of verif/cov/ (every top of make lint)"
 for top in omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu_core omu_top; do
   (cd "$ROOT" && verilator --lint-only -Wall --assert lint/omu.vlt -Iverif/cov -f rtl/omu.f \
@@ -61,7 +68,7 @@ built=$(date +%s)
 
 echo "== coverage: ctest (excluded: labels checks, formal; -E '$EXCLUDE')"
 rm -rf "$COV"
-mkdir -p "$COV/dat" "$REPORT"
+mkdir -p "$COV/dat"
 (cd "$BUILD" && OMU_COVERAGE_DIR="$COV/dat" ctest -j "$JOBS" -LE 'checks|formal' -E "$EXCLUDE" \
    --output-on-failure ${COV_CTEST_ARGS:-}) 2>&1 | tee "$COV/ctest.log"
 if [ "${PIPESTATUS[0]}" -ne 0 ]; then
@@ -69,8 +76,11 @@ if [ "${PIPESTATUS[0]}" -ne 0 ]; then
   status=1
 fi
 tested=$(date +%s)
+fi
 
 echo "== coverage: merge"
+rm -rf "$REPORT" "$COV/merged.dat" "$COV/coverage.info"
+mkdir -p "$REPORT"
 ndat=$(find "$COV/dat" -name '*.dat' | wc -l)
 find "$COV/dat" -name '*.dat' -print0 | xargs -0 verilator_coverage --write "$COV/merged.dat" || exit 1
 verilator_coverage --write-info "$COV/coverage.info" "$COV/merged.dat" || exit 1

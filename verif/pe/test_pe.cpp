@@ -185,6 +185,39 @@ TEST_F(PeTest, HandshakeViolationIsCaught) {
   EXPECT_TRUE(dut.error()) << "ReqStable_A did not fire";
 }
 
+// clr_i (soft reset) while an update is in flight: at the next edge the PE is in its reset
+// state (idle, empty map and allocator, counters 0), and it builds a map from empty again.
+TEST_F(PeTest, SoftClearMidUpdateResetsThePe) {
+  Pe pe(dut, kRows);
+  pe.update(base_key(), true);
+  pe.drain();
+  ASSERT_TRUE(dut->root_valid_o);
+  // A new depth-2 branch: 14 rows to allocate, so the PE is still busy 5 cycles later.
+  pe.update(Key{0x6000, 0x2400, 0x2800}, true);
+  dut.ticks(5);
+  ASSERT_FALSE(dut->idle_o);
+  dut->clr_i = 1;
+  dut.tick();
+  dut->clr_i = 0;
+  dut.eval();
+  EXPECT_TRUE(dut->idle_o);
+  EXPECT_FALSE(dut->root_valid_o);
+  EXPECT_FALSE(dut->overflow_o);
+  EXPECT_EQ(uint64_t(dut->cnt_updates_o), 0u);
+  EXPECT_EQ(uint64_t(dut->cnt_busy_o), 0u);
+  EXPECT_EQ(uint64_t(dut->rows_used_o), 1u);
+  // From empty again: the lone voxel's full path, 16 rows, found at depth 16.
+  pe.update(base_key(), true);
+  pe.drain();
+  EXPECT_EQ(uint64_t(dut->rows_used_o), 16u);
+  EXPECT_EQ(uint64_t(dut->cnt_updates_o), 1u);
+  const auto r = pe.query_raw(base_key());
+  EXPECT_EQ(r.status, omu::kTagOccupied);
+  EXPECT_EQ(r.depth, 16);
+  EXPECT_EQ(r.lo, pe.params().hit);
+  EXPECT_FALSE(dut.error());
+}
+
 // The event log can be switched on and off while the simulation runs.
 TEST_F(PeTest, EventLogSwitchesAtRunTime) {
   Pe pe(dut, kRows);
