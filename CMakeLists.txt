@@ -33,6 +33,26 @@ find_package(Threads REQUIRED)
 # Verilated models run single-threaded: --threads 2 is far slower on 2 cores.
 set(VL_THREADS 1 CACHE STRING "Verilator model threads")
 
+# OMU_COVERAGE (make coverage, scripts/coverage.sh, docs/coverage.md; its own build directory,
+# build-cov): every verilated model gets --coverage (line, toggle, user), the coverage waivers
+# (verif/cov/omu_cov.vlt) and the cover-point modules bound into the RTL blocks (verif/cov/);
+# each Dut writes its counts to $OMU_COVERAGE_DIR (harness/include/omu/sim/dut.h).
+option(OMU_COVERAGE "Verilate every model with coverage and the cover points of verif/cov" OFF)
+set(OMU_COV_VLT "")
+set(OMU_COV_SOURCES "")
+set(OMU_COV_ARGS "")
+if(OMU_COVERAGE)
+  set(OMU_COV_VLT ${CMAKE_SOURCE_DIR}/verif/cov/omu_cov.vlt)
+  set(OMU_COV_ARGS -I${CMAKE_SOURCE_DIR}/verif/cov)
+  # The coverage models are several times the C++ of the normal ones (a counter per line,
+  # branch and toggle bit): compile their slow path (construction) with -O0 and the rest with
+  # -O1, both without debug info, which more than halves the build on the project's 2 cores.
+  set(OMU_COV_OPT_SLOW -O0 -g0)
+  set(OMU_COV_OPT_FAST -O1 -g0)
+  file(GLOB OMU_COV_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verif/cov/*.sv)
+  list(SORT OMU_COV_SOURCES)
+endif()
+
 # ---------------------------------------------------------------------------------------------
 # The RTL file list (rtl/omu.f) is the one source of truth for lint, synthesis and simulation.
 # ---------------------------------------------------------------------------------------------
@@ -78,15 +98,19 @@ function(omu_verilate target)
     target_compile_definitions(${target} PRIVATE OMU_PARAM_${_upper}=${_value})
     set_property(TARGET ${target} PROPERTY OMU_PARAM_${_upper} ${_value})
   endforeach()
-  verilate(${target}
+  set(_cov "")
+  if(OMU_COVERAGE)
+    set(_cov COVERAGE OPT_SLOW ${OMU_COV_OPT_SLOW} OPT_FAST ${OMU_COV_OPT_FAST})
+  endif()
+  verilate(${target} ${_cov}
     TOP_MODULE ${OV_TOP}
     PREFIX ${OV_PREFIX}
-    SOURCES ${CMAKE_SOURCE_DIR}/lint/omu.vlt ${OMU_RTL_SOURCES} ${OV_RTL}
+    SOURCES ${CMAKE_SOURCE_DIR}/lint/omu.vlt ${OMU_COV_VLT} ${OMU_RTL_SOURCES} ${OV_RTL} ${OMU_COV_SOURCES}
     INCLUDE_DIRS ${OMU_RTL_INCDIRS}
     TRACE_FST
     THREADS ${VL_THREADS}
     DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${target}_vl
-    VERILATOR_ARGS --assert -Wall --x-assign unique --x-initial unique --trace-structs ${_gargs} ${OV_ARGS})
+    VERILATOR_ARGS --assert -Wall --x-assign unique --x-initial unique --trace-structs ${_gargs} ${OMU_COV_ARGS} ${OV_ARGS})
 endfunction()
 
 # ---------------------------------------------------------------------------------------------
@@ -108,6 +132,7 @@ include(GoogleTest)
 function(omu_add_tb name)
   cmake_parse_arguments(TB "" "TOP;TIMEOUT" "SOURCES;PARAMS;ARGS;RTL;LIBS" ${ARGN})
   add_executable(${name} ${TB_SOURCES})
+  set_property(GLOBAL APPEND PROPERTY OMU_TB_TARGETS ${name})
   target_link_libraries(${name} PRIVATE omu_tb ${TB_LIBS})
   omu_verilate(${name} TOP ${TB_TOP} PREFIX V${TB_TOP} PARAMS ${TB_PARAMS} ARGS ${TB_ARGS} RTL ${TB_RTL})
   if(NOT TB_TIMEOUT)
@@ -122,6 +147,13 @@ endfunction()
 set(OMU_DATA_DIR ${CMAKE_SOURCE_DIR}/../shared/data CACHE PATH "Directory with the shared real datasets")
 
 add_subdirectory(verif)
+
+# make coverage builds only the testbenches (omu_coverage_tbs: every omu_add_tb target), not
+# omu-sim, the tools and the host tests, which add no RTL coverage of their own.
+if(OMU_COVERAGE)
+  get_property(_omu_tbs GLOBAL PROPERTY OMU_TB_TARGETS)
+  add_custom_target(omu_coverage_tbs DEPENDS ${_omu_tbs})
+endif()
 
 # Checks of files no testbench compiles (SRAM example, SDC, docs paths): label `checks`.
 include(cmake/checks.cmake)

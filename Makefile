@@ -18,6 +18,8 @@
 #   make soak    the soak: 10^8 voxel updates each through omu_pe, omu_core and omu_top against
 #                the models and OctoMap (hours; never part of make test, which runs a slice):
 #                writes BUILD/soak/report.txt (scripts/soak.sh, docs/verification.md)
+#   make coverage  testbenches with Verilator coverage in build-cov/, ctest, line/toggle/cover-point
+#                report (scripts/coverage.sh, docs/coverage.md; long, never part of make test)
 #   make clean   remove build/
 
 BUILD   ?= build
@@ -25,11 +27,12 @@ JOBS    ?= $(shell nproc)
 CTEST_ARGS ?=
 
 # Debian 12 packages. Keep in sync with docs/ (README "Set up"). z3: make formal; opensta: the
-# SDC check (ctest checks.sta_asic_sdc); nlohmann-json3-dev, libcli11-dev: omu-sim's JSON and flags.
+# SDC check (ctest checks.sta_asic_sdc); nlohmann-json3-dev, libcli11-dev: omu-sim's JSON and flags;
+# lcov: make coverage.
 DEB_PKGS := build-essential cmake ccache python3 bzip2 \
             verilator yosys z3 opensta gtkwave \
             liboctomap-dev octomap-tools libpcl-dev libfmt-dev libgtest-dev \
-            nlohmann-json3-dev libcli11-dev
+            nlohmann-json3-dev libcli11-dev lcov
 
 # Top modules linted on their own, in file-list order.
 TOPS := omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu_core omu_top
@@ -56,7 +59,7 @@ FILELIST_OUT ?= $(BUILD)/omu_$(FILELIST_SRAM).$(if $(filter tcl-vivado,$(FILELIS
 VERILATOR ?= verilator
 LINT_FLAGS := --lint-only -Wall --assert lint/omu.vlt -f rtl/omu.f
 
-.PHONY: all build deps test lint synth formal export-filelist bench soak clean gls gls-top
+.PHONY: all build deps test lint synth formal export-filelist bench soak coverage clean gls gls-top
 
 all: build
 
@@ -111,6 +114,11 @@ bench: $(BUILD)/CMakeCache.txt
 
 soak: $(BUILD)/CMakeCache.txt
 	scripts/soak.sh $(BUILD)
+
+# Its own build directory (-DOMU_COVERAGE=ON), so build/ is untouched.
+COV_BUILD ?= build-cov
+coverage:
+	JOBS=$(JOBS) scripts/coverage.sh $(COV_BUILD)
 
 clean:
 	rm -rf $(BUILD)
