@@ -31,16 +31,16 @@ struct ModelMap {
   uint64_t nodes = 0;
 };
 
-// The first n points of scan.dat (0 = all) through a Mirror that keeps the insertRay tree.
-ModelMap run_scan(Mirror& m, const std::string& dat, double res, double max_range, size_t n,
-             const omu::InsertRayOptions& opt = {}) {
+// The first n points of each scan of a file (scan.dat or .graph, omu::ref::load_scans; 0 = all)
+// through a Mirror that keeps the insertRay tree; the model's map as leaves.
+ModelMap run_scan(Mirror& m, const std::string& path, double res, double max_range, size_t n,
+                  const omu::InsertRayOptions& opt = {}) {
   omu::MapConfig cfg;
   cfg.resolution = res;
   cfg.max_range = max_range;
   m.configure(cfg);
   m.keep_insert_ray_tree(opt);
-  const auto scans = omu::ref::load_scan_dat(dat);
-  for (const auto& s : scans) {
+  for (const auto& s : omu::ref::load_scans(path)) {
     m.set_origin(s.origin.x(), s.origin.y(), s.origin.z());
     for (size_t i = 0; i < s.points.size() && (n == 0 || i < n); ++i)
       m.point(s.points[i].x(), s.points[i].y(), s.points[i].z());
@@ -79,21 +79,6 @@ TEST(InsertRayCheck, RealScanDifferencesAreAllNearTieRays) {
 
 // The shared real data sets (skipped without them, a failure with CI=true): 3DTK's three
 // registered scans at 0.2 m with a 30 m range, 7-Scenes' ten frames at 0.05 m.
-ModelMap run_graph(Mirror& m, const std::string& graph, double res, double max_range) {
-  omu::MapConfig cfg;
-  cfg.resolution = res;
-  cfg.max_range = max_range;
-  m.configure(cfg);
-  m.keep_insert_ray_tree();
-  for (const auto& s : omu::ref::load_graph(graph)) {
-    m.set_origin(s.origin.x(), s.origin.y(), s.origin.z());
-    for (size_t i = 0; i < s.points.size(); ++i) m.point(s.points[i].x(), s.points[i].y(), s.points[i].z());
-  }
-  ModelMap r;
-  r.nodes = m.model().core().stats([&](const Leaf& l) { r.leaves.push_back(l); }).nodes;
-  return r;
-}
-
 void expect_explained(const std::string& what, const Mirror& m, const ModelMap& run) {
   const InsertRayCheck c = omu::check_insert_ray(m, run.leaves, run.nodes);
   std::printf("[insertRay] %s: %s\n", what.c_str(), c.summary().c_str());
@@ -105,13 +90,13 @@ void expect_explained(const std::string& what, const Mirror& m, const ModelMap& 
 TEST(InsertRayCheck, Shared3dtkScans) {
   OMU_REQUIRE_DATA(g, omu::tb::DataSet::kShared, "3dtk_dat/3dtk_dat_3scans_registered.graph");
   Mirror m(kRows);
-  expect_explained("3DTK 3 scans 0.2 m, 30 m", m, run_graph(m, g, 0.2, 30.0));
+  expect_explained("3DTK 3 scans 0.2 m, 30 m", m, run_scan(m, g, 0.2, 30.0, 0));
 }
 
 TEST(InsertRayCheck, Shared7ScenesFrames) {
   OMU_REQUIRE_DATA(g, omu::tb::DataSet::kShared, "7scenes_tsdf_fusion/7scenes_10frames_sub4.graph");
   Mirror m(kRows);
-  expect_explained("7-Scenes 10 frames 0.05 m", m, run_graph(m, g, 0.05, -1.0));
+  expect_explained("7-Scenes 10 frames 0.05 m", m, run_scan(m, g, 0.05, -1.0, 0));
 }
 
 // A leaf changed, removed or added where no differing ray went: an unexplained difference.
