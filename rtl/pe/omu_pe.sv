@@ -231,56 +231,68 @@ module omu_pe #(
   assign up_child_lo   = cw_q[LW-1:0];
   assign up_ctag = (up_child_tags != '0) ? omu_pkg::TagInner : leaf_tag(up_child_lo, thres_q);
 
+  // Operand isolation: the walk-up datapath is only used in StUp (its outputs feed the StUp
+  // branch of the control and the prune event, which happens only in StUp). Outside StUp the
+  // whole block is skipped and its outputs are 0, so a cycle-based simulator does not evaluate
+  // it while the PE is idle or walks down, and in silicon it does not toggle.
   always_comb begin
-    up_sum = $signed({up_old.lo[LW-1], up_old.lo}) + $signed({delta_q[LW-1], delta_q});
-    if (up_sum < $signed({cmin_q[LW-1], cmin_q})) begin
-      up_sum_lo = cmin_q;
-    end else if (up_sum > $signed({cmax_q[LW-1], cmax_q})) begin
-      up_sum_lo = cmax_q;
-    end else begin
-      up_sum_lo = up_sum[LW-1:0];
-    end
-  end
-
-  always_comb begin
-    up_tags = up_old.tags;
-    up_tags[2*bank_child +: 2] = up_ctag;
-    up_vals = pvals_q[depth_q[3:0]];  // row R_{j+1} is path entry j
-    up_vals[bank_child*LW +: LW] = up_child_lo;
-    up_all_leaf = 1'b1;
-    up_all_eq = 1'b1;
+    up_sum = '0;
+    up_sum_lo = '0;
+    up_tags = '0;
+    up_vals = '0;
+    up_all_leaf = 1'b0;
+    up_all_eq = 1'b0;
     up_max = '0;
     up_max_valid = 1'b0;
-    for (int unsigned i = 0; i < NB; i++) begin
-      if (up_tags[2*i +: 2] == omu_pkg::TagUnknown || up_tags[2*i +: 2] == omu_pkg::TagInner) begin
-        up_all_leaf = 1'b0;
-      end
-      if (row_val(up_vals, 3'(i)) != row_val(up_vals, 3'd0)) begin
-        up_all_eq = 1'b0;
-      end
-      if (up_tags[2*i +: 2] != omu_pkg::TagUnknown &&
-          (!up_max_valid || $signed(row_val(up_vals, 3'(i))) > $signed(up_max))) begin
-        up_max = row_val(up_vals, 3'(i));
-        up_max_valid = 1'b1;
-      end
-    end
-    up_prune = up_all_leaf && up_all_eq;
-
+    up_prune = 1'b0;
     up_new = '0;
-    if (depth_q == DepthLeaf) begin
-      up_new.lo = up_sum_lo;
-    end else if (up_prune) begin
-      up_new.lo = row_val(up_vals, 3'd0);
-    end else begin
-      up_new.ptr  = up_old.ptr;
-      up_new.tags = up_tags;
-      up_new.lo   = up_max;
-    end
-    up_early = (depth_q < dterm_q) && (up_new == up_old);
-
+    up_early = 1'b0;
     fill_word = '0;
-    if (expand_q) begin
-      fill_word[LW-1:0] = tlo_q;
+    if (state_q == StUp) begin
+      up_sum = $signed({up_old.lo[LW-1], up_old.lo}) + $signed({delta_q[LW-1], delta_q});
+      if (up_sum < $signed({cmin_q[LW-1], cmin_q})) begin
+        up_sum_lo = cmin_q;
+      end else if (up_sum > $signed({cmax_q[LW-1], cmax_q})) begin
+        up_sum_lo = cmax_q;
+      end else begin
+        up_sum_lo = up_sum[LW-1:0];
+      end
+
+      up_tags = up_old.tags;
+      up_tags[2*bank_child +: 2] = up_ctag;
+      up_vals = pvals_q[depth_q[3:0]];  // row R_{j+1} is path entry j
+      up_vals[bank_child*LW +: LW] = up_child_lo;
+      up_all_leaf = 1'b1;
+      up_all_eq = 1'b1;
+      for (int unsigned i = 0; i < NB; i++) begin
+        if (up_tags[2*i +: 2] == omu_pkg::TagUnknown || up_tags[2*i +: 2] == omu_pkg::TagInner) begin
+          up_all_leaf = 1'b0;
+        end
+        if (row_val(up_vals, 3'(i)) != row_val(up_vals, 3'd0)) begin
+          up_all_eq = 1'b0;
+        end
+        if (up_tags[2*i +: 2] != omu_pkg::TagUnknown &&
+            (!up_max_valid || $signed(row_val(up_vals, 3'(i))) > $signed(up_max))) begin
+          up_max = row_val(up_vals, 3'(i));
+          up_max_valid = 1'b1;
+        end
+      end
+      up_prune = up_all_leaf && up_all_eq;
+
+      if (depth_q == DepthLeaf) begin
+        up_new.lo = up_sum_lo;
+      end else if (up_prune) begin
+        up_new.lo = row_val(up_vals, 3'd0);
+      end else begin
+        up_new.ptr  = up_old.ptr;
+        up_new.tags = up_tags;
+        up_new.lo   = up_max;
+      end
+      up_early = (depth_q < dterm_q) && (up_new == up_old);
+
+      if (expand_q) begin
+        fill_word[LW-1:0] = tlo_q;
+      end
     end
   end
 
