@@ -26,11 +26,27 @@ module omu_fp_round (
   logic [24:0]        mant_r;
   logic [35:0]        packed_v; // {biased exponent, fraction}; >= 0x7f800000: overflow
 
+  // Leading one without a loop: smear it down to bit 0 (6 shift-ORs), keep it alone, encode
+  // its position (6 masked ORs). The same result as a scan over the 64 bits (0 for w_i == 0)
+  // in ~30 word operations instead of a 64-step loop that a cycle-based simulator runs
+  // through at every evaluation.
+  logic [63:0] lz_s;   // w_i with every bit below its leading one set
+  logic [63:0] lz_oh;  // the leading one of w_i alone
   always_comb begin
-    msb = '0;
-    for (int k = 0; k < 64; k++) begin
-      if (w_i[k]) msb = 6'(k);
-    end
+    lz_s  = w_i;
+    lz_s  = lz_s | (lz_s >> 1);
+    lz_s  = lz_s | (lz_s >> 2);
+    lz_s  = lz_s | (lz_s >> 4);
+    lz_s  = lz_s | (lz_s >> 8);
+    lz_s  = lz_s | (lz_s >> 16);
+    lz_s  = lz_s | (lz_s >> 32);
+    lz_oh = lz_s & ~(lz_s >> 1);
+    msb[0] = |(lz_oh & 64'haaaa_aaaa_aaaa_aaaa);
+    msb[1] = |(lz_oh & 64'hcccc_cccc_cccc_cccc);
+    msb[2] = |(lz_oh & 64'hf0f0_f0f0_f0f0_f0f0);
+    msb[3] = |(lz_oh & 64'hff00_ff00_ff00_ff00);
+    msb[4] = |(lz_oh & 64'hffff_0000_ffff_0000);
+    msb[5] = |(lz_oh & 64'hffff_ffff_0000_0000);
   end
 
   always_comb begin
