@@ -27,20 +27,32 @@ module omu_fp_div (
 
   localparam int unsigned QuoBits = 27;
 
-  // Operand decode (combinational, from the inputs at start_i)
+  // Operand decode (combinational, from the inputs at start_i; only evaluated with start_i,
+  // 0 otherwise: operand isolation, the operands are only used in that cycle)
   logic              s, a_nan, b_nan, a_inf, b_inf, a_zero, b_zero;
   omu_fp_pkg::norm_t na, nb;
 
   always_comb begin
-    s      = a_i[31] ^ b_i[31];
-    a_nan  = omu_fp_pkg::is_nan(a_i);
-    b_nan  = omu_fp_pkg::is_nan(b_i);
-    a_inf  = omu_fp_pkg::is_inf(a_i);
-    b_inf  = omu_fp_pkg::is_inf(b_i);
-    a_zero = omu_fp_pkg::is_zero(a_i);
-    b_zero = omu_fp_pkg::is_zero(b_i);
-    na     = omu_fp_pkg::normalize(a_i);
-    nb     = omu_fp_pkg::normalize(b_i);
+    s      = 1'b0;
+    a_nan  = 1'b0;
+    b_nan  = 1'b0;
+    a_inf  = 1'b0;
+    b_inf  = 1'b0;
+    a_zero = 1'b0;
+    b_zero = 1'b0;
+    na     = '0;
+    nb     = '0;
+    if (start_i) begin
+      s      = a_i[31] ^ b_i[31];
+      a_nan  = omu_fp_pkg::is_nan(a_i);
+      b_nan  = omu_fp_pkg::is_nan(b_i);
+      a_inf  = omu_fp_pkg::is_inf(a_i);
+      b_inf  = omu_fp_pkg::is_inf(b_i);
+      a_zero = omu_fp_pkg::is_zero(a_i);
+      b_zero = omu_fp_pkg::is_zero(b_i);
+      na     = omu_fp_pkg::normalize(a_i);
+      nb     = omu_fp_pkg::normalize(b_i);
+    end
   end
 
   // Iteration state
@@ -57,7 +69,12 @@ module omu_fp_div (
 
   assign bit_q = rem_q >= {1'b0, div_q};
 
+  // The rounding step is only used in the last cycle of an operation (busy, count 0).
+  logic round_en;
+  assign round_en = busy_q && (cnt_q == '0);
+
   omu_fp_round u_round (
+    .en_i   (round_en),
     .sign_i (sign_q),
     .q_i    (qexp_q),
     .w_i    ({36'b0, quo_q, rem_q != '0}),

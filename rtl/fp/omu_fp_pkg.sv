@@ -57,8 +57,10 @@ package omu_fp_pkg;
 
   // x as sig * 2^q with the significand normalized: a subnormal's fraction is shifted up
   // until its leading one is at bit 23. Zero gives sig 0. Finite operands only (the
-  // exponent field of Inf/NaN is taken as a number).
-  function automatic norm_t normalize(logic [31:0] x);
+  // exponent field of Inf/NaN is taken as a number). Returns a norm_t as a plain vector:
+  // Yosys 0.23 infers a latch for the result of a struct-typed function called inside a
+  // conditional branch of an always_comb (the float units call it under their enable).
+  function automatic logic [35:0] normalize(logic [31:0] x);  // 36 = $bits(norm_t)
     logic [4:0]         lz;   // leading zeros of a subnormal fraction, minus 1
     logic [23:0]        s;
     logic signed [11:0] q;

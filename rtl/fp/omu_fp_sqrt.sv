@@ -32,17 +32,27 @@ module omu_fp_sqrt (
   logic [24:0]        m_even;       // significand with the exponent made even
   logic signed [11:0] q_even;
 
+  // Operand decode: only evaluated with start_i, 0 otherwise (operand isolation: the operand
+  // is only used in that cycle).
   always_comb begin
-    a_nan  = omu_fp_pkg::is_nan(a_i);
-    a_inf  = omu_fp_pkg::is_inf(a_i);
-    a_zero = omu_fp_pkg::is_zero(a_i);
-    na     = omu_fp_pkg::normalize(a_i);
-    if (na.q[0]) begin
-      m_even = {na.sig, 1'b0};
-      q_even = na.q - 12'sd1;
-    end else begin
-      m_even = {1'b0, na.sig};
-      q_even = na.q;
+    a_nan  = 1'b0;
+    a_inf  = 1'b0;
+    a_zero = 1'b0;
+    na     = '0;
+    m_even = '0;
+    q_even = '0;
+    if (start_i) begin
+      a_nan  = omu_fp_pkg::is_nan(a_i);
+      a_inf  = omu_fp_pkg::is_inf(a_i);
+      a_zero = omu_fp_pkg::is_zero(a_i);
+      na     = omu_fp_pkg::normalize(a_i);
+      if (na.q[0]) begin
+        m_even = {na.sig, 1'b0};
+        q_even = na.q - 12'sd1;
+      end else begin
+        m_even = {1'b0, na.sig};
+        q_even = na.q;
+      end
     end
   end
 
@@ -59,7 +69,12 @@ module omu_fp_sqrt (
   assign rem_sh = {rem_q, x_q[53:52]};
   assign trial  = {3'b0, root_q, 2'b01};
 
+  // The rounding step is only used in the last cycle of an operation (busy, count 0).
+  logic round_en;
+  assign round_en = busy_q && (cnt_q == '0);
+
   omu_fp_round u_round (
+    .en_i   (round_en),
     .sign_i (1'b0),
     .q_i    (qexp_q),
     .w_i    ({36'b0, root_q, rem_q != '0}),

@@ -127,6 +127,17 @@ module omu_ray_caster #(
   logic        div_start, sqrt_start, sqrt_busy;
   logic [31:0] sqrt_y;
   logic        no_limit, le;
+  // Operand isolation: each combinational unit is enabled only in the front-end states that
+  // use its result (outside them its output is 0 and it evaluates nothing). Adder lane 0 also
+  // sums the squares (FeSum1, FeSum2); lanes 1 and 2 work in FeCheck and FeNewEnd only.
+  logic [2:0]  add_en;
+  logic        mul_en, le_en, fx_en;
+  assign add_en[0]   = (fe_q == FeCheck) || (fe_q == FeSum1) || (fe_q == FeSum2) ||
+                       (fe_q == FeNewEnd);
+  assign add_en[2:1] = {2{(fe_q == FeCheck) || (fe_q == FeNewEnd)}};
+  assign mul_en      = (fe_q == FeSq) || (fe_q == FeScale);
+  assign le_en       = (fe_q == FeCmp);
+  assign fx_en       = (fe_q == FeCheck) || (fe_q == FeEnd);
 
   always_comb begin
     add_a = end_q;                                   // FeCheck: p - o
@@ -147,14 +158,16 @@ module omu_ray_caster #(
 
   for (genvar i = 0; i < 3; i++) begin : gen_fp
     omu_fp_add u_add (
-      .a_i (add_a[32*i +: 32]),
-      .b_i (add_b[32*i +: 32]),
-      .y_o (add_y[32*i +: 32])
+      .en_i (add_en[i]),
+      .a_i  (add_a[32*i +: 32]),
+      .b_i  (add_b[32*i +: 32]),
+      .y_o  (add_y[32*i +: 32])
     );
     omu_fp_mul u_mul (
-      .a_i (mul_a[32*i +: 32]),
-      .b_i (mul_b[32*i +: 32]),
-      .y_o (mul_y[32*i +: 32])
+      .en_i (mul_en),
+      .a_i  (mul_a[32*i +: 32]),
+      .b_i  (mul_b[32*i +: 32]),
+      .y_o  (mul_y[32*i +: 32])
     );
     omu_fp_div u_div (
       .clk_i   (clk_i),
@@ -179,6 +192,7 @@ module omu_ray_caster #(
   );
 
   omu_fp_le_sq u_le (
+    .en_i (le_en),
     .s_i  (ns_q),
     .m_i  (mr_q),
     .le_o (le)
@@ -200,6 +214,7 @@ module omu_ray_caster #(
 
   for (genvar i = 0; i < 3; i++) begin : gen_fix
     omu_ray_f2fix #(.FracW(FracW)) u_f2fix (
+      .en_i    (fx_en),
       .c_i     (fx_in[32*i +: 32]),
       .scale_i (scale_q),
       .ok_o    (fx_ok[i]),
@@ -213,40 +228,50 @@ module omu_ray_caster #(
                   omu_fp_pkg::is_inf_or_nan(org_q[31:0])  || omu_fp_pkg::is_inf_or_nan(org_q[63:32]) ||
                   omu_fp_pkg::is_inf_or_nan(org_q[95:64]);
 
-  // DDA set-up from the end point's fixed-point value (FeEnd)
+  // DDA set-up from the end point's fixed-point value (FeEnd; 0 in the other states: operand
+  // isolation, as the float units)
   logic [3*(FixW+1)-1:0] dfix;       // end - origin, axis i at [(FixW+1)*i +: FixW+1]
   logic [2:0]          s_neg, s_zero;
   logic [3*DeltaW-1:0] s_delta, s_dp;
   logic [3*NW-1:0]     s_n;
   logic [2:0]          s_pri;
-
-  always_comb begin
-    for (int i = 0; i < 3; i++) begin
-      dfix[(FixW+1)*i +: FixW+1] = {fx[FixW*i + FixW - 1], fx[FixW*i +: FixW]} -
-                                   {org_fix_q[FixW*i + FixW - 1], org_fix_q[FixW*i +: FixW]};
-      s_neg[i]  = dfix[(FixW+1)*i + FixW];
-      s_zero[i] = dfix[(FixW+1)*i +: FixW+1] == '0;
-      s_delta[DeltaW*i +: DeltaW] = s_neg[i] ? DeltaW'(-dfix[(FixW+1)*i +: FixW+1])
-                                             : DeltaW'(dfix[(FixW+1)*i +: FixW+1]);
-      s_dp[DeltaW*i +: DeltaW]    = s_zero[i] ? DeltaW'(1) : s_delta[DeltaW*i +: DeltaW];
-      // Distance from the origin to its first border in the step direction, in voxels << FracW
-      s_n[NW*i +: NW] = s_neg[i] ? {1'b0, org_fix_q[FixW*i +: FracW]}
-                                 : (NW'(1) << FracW) - {1'b0, org_fix_q[FixW*i +: FracW]};
-    end
-  end
-
   // Priority on equal T: bit 0 x over y, bit 1 x over z, bit 2 y over z (else the higher axis).
   logic [DeltaW-1:0] dlx, dly, dlz;
-  assign dlx = s_delta[0 +: DeltaW];
-  assign dly = s_delta[DeltaW +: DeltaW];
-  assign dlz = s_delta[2*DeltaW +: DeltaW];
+
   always_comb begin
-    if (TieRule == 1) begin
-      s_pri = {dly > dlz, dlx > dlz, dlx > dly};
-    end else if (TieRule == 2) begin
-      s_pri = {dly < dlz, dlx < dlz, dlx < dly};
-    end else begin
-      s_pri = 3'b000;
+    dfix    = '0;
+    s_neg   = '0;
+    s_zero  = '0;
+    s_delta = '0;
+    s_dp    = '0;
+    s_n     = '0;
+    s_pri   = '0;
+    dlx     = '0;
+    dly     = '0;
+    dlz     = '0;
+    if (fe_q == FeEnd) begin
+      for (int i = 0; i < 3; i++) begin
+        dfix[(FixW+1)*i +: FixW+1] = {fx[FixW*i + FixW - 1], fx[FixW*i +: FixW]} -
+                                     {org_fix_q[FixW*i + FixW - 1], org_fix_q[FixW*i +: FixW]};
+        s_neg[i]  = dfix[(FixW+1)*i + FixW];
+        s_zero[i] = dfix[(FixW+1)*i +: FixW+1] == '0;
+        s_delta[DeltaW*i +: DeltaW] = s_neg[i] ? DeltaW'(-dfix[(FixW+1)*i +: FixW+1])
+                                               : DeltaW'(dfix[(FixW+1)*i +: FixW+1]);
+        s_dp[DeltaW*i +: DeltaW]    = s_zero[i] ? DeltaW'(1) : s_delta[DeltaW*i +: DeltaW];
+        // Distance from the origin to its first border in the step direction, in voxels << FracW
+        s_n[NW*i +: NW] = s_neg[i] ? {1'b0, org_fix_q[FixW*i +: FracW]}
+                                   : (NW'(1) << FracW) - {1'b0, org_fix_q[FixW*i +: FracW]};
+      end
+      dlx = s_delta[0 +: DeltaW];
+      dly = s_delta[DeltaW +: DeltaW];
+      dlz = s_delta[2*DeltaW +: DeltaW];
+      if (TieRule == 1) begin
+        s_pri = {dly > dlz, dlx > dlz, dlx > dly};
+      end else if (TieRule == 2) begin
+        s_pri = {dly < dlz, dlx < dlz, dlx < dly};
+      end else begin
+        s_pri = 3'b000;
+      end
     end
   end
 

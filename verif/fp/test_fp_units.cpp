@@ -6,7 +6,9 @@
 // OMU_RAY_UNIT selects it), against the C++ model's functions (omu::sf::*,
 // omu::ray_to_fixed) and, for the float operations, the host FPU too: random operands of
 // every class (normal, subnormal, zero, Inf, NaN, near overflow/underflow, close exponents),
-// bit for bit (any NaN counts as equal to any NaN).
+// bit for bit (any NaN counts as equal to any NaN). The combinational units have an enable
+// (en_i, operand isolation): tied to 1 for the checks, and with en_i = 0 their outputs must
+// be 0 whatever the operands.
 // Replay with the OMU_SEED printed in the output.
 #include <gtest/gtest.h>
 
@@ -99,6 +101,7 @@ TEST(OMU_RAY_UNIT_SUITE, MatchesModelAndHost) {
 #endif
   Counter c;
 #if OMU_RAY_UNIT == OMU_UNIT_FADD || OMU_RAY_UNIT == OMU_UNIT_FMUL
+  dut->en_i = 1;
   for (int i = 0; i < 1000000; ++i) {
     const uint32_t a = rand_f32(r), b = (i & 1) ? near_f32(r, a) : rand_f32(r);
     dut->a_i = a;
@@ -152,6 +155,7 @@ TEST(OMU_RAY_UNIT_SUITE, MatchesModelAndHost) {
   EXPECT_FALSE(dut.error());
 #elif OMU_RAY_UNIT == OMU_UNIT_F2FIX
   const float scales[] = {5.0f, 10.0f, 20.0f, 12.5f, 0.001f, 1e6f};
+  dut->en_i = 1;
   for (int i = 0; i < 1000000; ++i) {
     uint32_t cc = rand_f32(r);
     uint32_t s = f32_bits(scales[r() % 6]);
@@ -169,6 +173,7 @@ TEST(OMU_RAY_UNIT_SUITE, MatchesModelAndHost) {
                     std::to_string(ok));
   }
 #elif OMU_RAY_UNIT == OMU_UNIT_FLESQ
+  dut->en_i = 1;
   for (int i = 0; i < 1000000; ++i) {
     uint32_t m = rand_f32(r) & 0x7fffffffu;
     if (!sf::is_finite(m) || m == 0) m = 0x41f00000u;
@@ -192,6 +197,7 @@ TEST(OMU_RAY_UNIT_SUITE, MatchesModelAndHost) {
 // step of the square) and s at m * m and its float neighbours, against the model and the host.
 TEST(OMU_RAY_UNIT_SUITE, SquaresOfSmallSignificands) {
   Comb dut;
+  dut->en_i = 1;
   Counter c;
   const float sigs[] = {1.0f, 1.0000001f, 1.1f, 1.25f, 1.3f, 1.4142f, 1.4143f, 1.5f, 1.99f};
   const int exps[] = {-60, -3, 0, 1, 5, 20, 60};
@@ -213,6 +219,66 @@ TEST(OMU_RAY_UNIT_SUITE, SquaresOfSmallSignificands) {
   }
   std::printf("[ray] unit %d: %llu squares, %llu mismatches\n", OMU_RAY_UNIT, (unsigned long long)c.n,
               (unsigned long long)c.bad);
+  EXPECT_EQ(c.bad, 0u);
+}
+#endif
+
+#if OMU_RAY_UNIT != OMU_UNIT_FDIV && OMU_RAY_UNIT != OMU_UNIT_FSQRT
+// en_i = 0 (operand isolation): every output is 0 whatever the operands, and the unit works
+// again as soon as it is enabled.
+TEST(OMU_RAY_UNIT_SUITE, DisabledOutputsAreZero) {
+  const uint64_t seed = omu::tb::seed(0x0e0a);
+  omu::raytest::Rng r(seed);
+  Comb dut;
+  Counter c;
+  for (int i = 0; i < 100000; ++i) {
+    const uint32_t a = rand_f32(r), b = (i & 1) ? near_f32(r, a) : rand_f32(r);
+#if OMU_RAY_UNIT == OMU_UNIT_FADD || OMU_RAY_UNIT == OMU_UNIT_FMUL
+    dut->a_i = a;
+    dut->b_i = b;
+#elif OMU_RAY_UNIT == OMU_UNIT_F2FIX
+    dut->c_i = a;
+    dut->scale_i = b;
+#else
+    dut->s_i = a;
+    dut->m_i = b;
+#endif
+    dut->en_i = 0;
+    dut.eval();
+#if OMU_RAY_UNIT == OMU_UNIT_FADD || OMU_RAY_UNIT == OMU_UNIT_FMUL
+    c.check(dut->y_o == 0, "disabled: a=" + hex(a) + " b=" + hex(b) + " y " + hex(dut->y_o));
+#elif OMU_RAY_UNIT == OMU_UNIT_F2FIX
+    c.check(dut->ok_o == 0 && dut->fix_o == 0 && dut->key_o == 0, "disabled: c=" + hex(a) + " scale=" + hex(b));
+#else
+    c.check(dut->le_o == 0, "disabled: s=" + hex(a) + " m=" + hex(b));
+#endif
+    // Enabled again with the same operands: the result of the unit.
+    dut->en_i = 1;
+    dut.eval();
+#if OMU_RAY_UNIT == OMU_UNIT_FADD
+    c.check(same(dut->y_o, sf::add(a, b)), "enabled: a=" + hex(a) + " b=" + hex(b));
+#elif OMU_RAY_UNIT == OMU_UNIT_FMUL
+    c.check(same(dut->y_o, sf::mul(a, b)), "enabled: a=" + hex(a) + " b=" + hex(b));
+#elif OMU_RAY_UNIT == OMU_UNIT_F2FIX
+    int64_t fx = 0;
+    const bool ok = omu::ray_to_fixed(a, b, omu::kRayFracW, &fx);
+    const uint64_t mask = (uint64_t(1) << (17 + omu::kRayFracW)) - 1;
+    bool eq = bool(dut->ok_o) == ok;
+    if (ok) eq = eq && (uint64_t(dut->fix_o) == (uint64_t(fx) & mask)) && dut->key_o == omu::ray_fixed_key(fx, omu::kRayFracW);
+    c.check(eq, "enabled: c=" + hex(a) + " scale=" + hex(b));
+#else
+    // le_square's domain: s >= 0, m finite and > 0 (MatchesModelAndHost draws from it).
+    const uint32_t s = a & 0x7fffffffu, m = b & 0x7fffffffu;
+    if (sf::is_finite(m) && m != 0) {
+      dut->s_i = s;
+      dut->m_i = m;
+      dut.eval();
+      c.check(bool(dut->le_o) == sf::le_square(s, m), "enabled: s=" + hex(s) + " m=" + hex(m));
+    }
+#endif
+  }
+  std::printf("[ray] unit %d: %llu disabled/enabled checks, %llu mismatches\n", OMU_RAY_UNIT,
+              (unsigned long long)c.n, (unsigned long long)c.bad);
   EXPECT_EQ(c.bad, 0u);
 }
 #endif
