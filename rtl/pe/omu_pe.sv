@@ -115,7 +115,9 @@ module omu_pe #(
   function automatic logic [2:0] key_child(logic [3*omu_pkg::KeyW-1:0] k, logic [4:0] depth);
     logic [3:0] b;
     b = 4'(DepthLast - depth);
-    key_child = {k[32 + 32'(b)], k[16 + 32'(b)], k[32'(b)]};
+    // Bit b of each axis as the LSB of a shift (a cycle-based simulator does one shift per
+    // axis, without the bounds checks of a variable bit select).
+    key_child = {1'(k[47:32] >> b), 1'(k[31:16] >> b), 1'(k[15:0] >> b)};
   endfunction
 
   function automatic logic [1:0] leaf_tag(logic [LW-1:0] lo, logic [LW-1:0] thres);
@@ -193,22 +195,31 @@ module omu_pe #(
 
   assign lvl        = 4'(depth_q - 5'd1);
   assign bank_cur   = (depth_q == DepthRoot) ? 3'd0 : key_child(key_q, 5'(depth_q - 5'd1));
-  assign bank_child = key_child(key_q, depth_q);
 
+  // Operand isolation, as for the walk up below: the views of the row just read are used in
+  // StDown only (the control's StDown branch, the refuse event, the assertions on StDown);
+  // elsewhere they are 0.
   always_comb begin
-    for (int unsigned i = 0; i < NB; i++) begin
-      rd_vals[i*LW +: LW] = bank_rdata[i][LW-1:0];
+    rd_vals    = '0;
+    w_cur      = '0;
+    w_exists   = 1'b0;
+    need_rows  = '0;
+    avail_rows = '0;
+    noop       = 1'b0;
+    if (state_q == StDown) begin
+      for (int unsigned i = 0; i < NB; i++) begin
+        rd_vals[i*LW +: LW] = bank_rdata[i][LW-1:0];
+      end
+      w_cur = bank_rdata[bank_cur];
+      w_exists = (depth_q == DepthRoot) ? root_valid_q
+                 : (par_q[16 + 2*bank_cur +: 2] != omu_pkg::TagUnknown);
+      need_rows  = DepthLeaf - depth_q;
+      avail_rows = (RowCntW+1)'(stk_count) + (RowCntW+1)'(Rows) - (RowCntW+1)'(next_unused_q);
+      noop = w_exists &&
+          ((!delta_q[LW-1] && ($signed(w_cur.lo) >= $signed(cmax_q))) ||
+           ((delta_q[LW-1] || delta_q == '0) && ($signed(w_cur.lo) <= $signed(cmin_q))));
     end
   end
-
-  assign w_cur = bank_rdata[bank_cur];
-  assign w_exists = (depth_q == DepthRoot) ? root_valid_q
-                  : (par_q[16 + 2*bank_cur +: 2] != omu_pkg::TagUnknown);
-  assign need_rows  = DepthLeaf - depth_q;
-  assign avail_rows = (RowCntW+1)'(stk_count) + (RowCntW+1)'(Rows) - (RowCntW+1)'(next_unused_q);
-  assign noop = w_exists &&
-      ((!delta_q[LW-1] && ($signed(w_cur.lo) >= $signed(cmax_q))) ||
-       ((delta_q[LW-1] || delta_q == '0) && ($signed(w_cur.lo) <= $signed(cmin_q))));
 
   // Walk up, level j = depth_q: the new word of W_j.
   omu_pkg::node_t     up_old;         // W_j before this update (pword)
@@ -226,16 +237,16 @@ module omu_pe #(
   logic               up_early;       // unchanged ancestor: stop without writing
   omu_pkg::word_t     fill_word;      // siblings of a fresh row
 
-  assign up_old   = pword_q[lvl];
-  assign up_child_tags = cw_q[31:16];
-  assign up_child_lo   = cw_q[LW-1:0];
-  assign up_ctag = (up_child_tags != '0) ? omu_pkg::TagInner : leaf_tag(up_child_lo, thres_q);
-
   // Operand isolation: the walk-up datapath is only used in StUp (its outputs feed the StUp
   // branch of the control and the prune event, which happens only in StUp). Outside StUp the
   // whole block is skipped and its outputs are 0, so a cycle-based simulator does not evaluate
   // it while the PE is idle or walks down, and in silicon it does not toggle.
   always_comb begin
+    bank_child = '0;
+    up_old = '0;
+    up_child_tags = '0;
+    up_child_lo = '0;
+    up_ctag = '0;
     up_sum = '0;
     up_sum_lo = '0;
     up_tags = '0;
@@ -249,6 +260,11 @@ module omu_pe #(
     up_early = 1'b0;
     fill_word = '0;
     if (state_q == StUp) begin
+      bank_child = key_child(key_q, depth_q);
+      up_old = pword_q[lvl];
+      up_child_tags = cw_q[31:16];
+      up_child_lo   = cw_q[LW-1:0];
+      up_ctag = (up_child_tags != '0) ? omu_pkg::TagInner : leaf_tag(up_child_lo, thres_q);
       up_sum = $signed({up_old.lo[LW-1], up_old.lo}) + $signed({delta_q[LW-1], delta_q});
       if (up_sum < $signed({cmin_q[LW-1], cmin_q})) begin
         up_sum_lo = cmin_q;
