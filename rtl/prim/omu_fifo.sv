@@ -67,7 +67,7 @@ module omu_fifo #(
   // Storage: plain flops, not reset (only the control state is). Entry i is
   // mem_q[i*Width +: Width]. A flat vector on purpose: Yosys 0.23 silently drops the outer
   // dimension of `data_t [Depth-1:0]` (a typedef'd element with a packed array dimension).
-  logic [Depth*Width-1:0] mem_d, mem_q;
+  logic [Depth*Width-1:0] mem_q;
   logic [PtrW-1:0]   wptr_d, wptr_q;
   logic [PtrW-1:0]   rptr_d, rptr_q;
   logic [CountW-1:0] count_d, count_q;
@@ -85,7 +85,6 @@ module omu_fifo #(
   assign pop  = out_valid_o & out_ready_i;
 
   always_comb begin
-    mem_d   = mem_q;
     wptr_d  = wptr_q;
     rptr_d  = rptr_q;
     count_d = count_q;
@@ -95,7 +94,6 @@ module omu_fifo #(
       count_d = '0;
     end else begin
       if (push) begin
-        mem_d[32'(wptr_q)*Width +: Width] = in_data_i;
         wptr_d = (wptr_q == LastPtr) ? '0 : wptr_q + 1'b1;
       end
       if (pop) begin
@@ -121,8 +119,13 @@ module omu_fifo #(
     end
   end
 
+  // The entry at the write pointer is written on a push (not in a clr_i cycle); the others
+  // hold. Written here rather than as a whole next-state vector, so a cycle-based simulator
+  // does not copy the storage every cycle.
   always_ff @(posedge clk_i) begin
-    mem_q <= mem_d;
+    if (push && !clr_i) begin
+      mem_q[32'(wptr_q)*Width +: Width] <= in_data_i;
+    end
   end
 
   // -------------------------------------------------------------------------------------------
