@@ -12,12 +12,14 @@
 // after start_i (27 quotient bits, 1 rounding step) for finite non-zero operands; special
 // values are ready after the start_i edge (busy_o stays low). clr_i returns the unit to its
 // reset state (busy_o low, y_o 0) at the next edge, a start_i in the same cycle included.
+// en_i must be high with start_i (StartNeedsEn_A): it enables the operand decode.
 `include "omu_assert.svh"
 
 module omu_fp_div (
   input  logic        clk_i,
   input  logic        rst_ni,
   input  logic        clr_i,     // synchronous clear: abandons an operation in progress
+  input  logic        en_i,      // operand decode enabled (operand isolation); high with start_i
   input  logic        start_i,
   input  logic [31:0] a_i,
   input  logic [31:0] b_i,
@@ -27,8 +29,9 @@ module omu_fp_div (
 
   localparam int unsigned QuoBits = 27;
 
-  // Operand decode (combinational, from the inputs at start_i; only evaluated with start_i,
-  // 0 otherwise: operand isolation, the operands are only used in that cycle)
+  // Operand decode (combinational, from the inputs at start_i). Operand isolation: only
+  // evaluated while en_i (the caller raises it in the cycles that may start the unit, early
+  // in the cycle, unlike start_i), 0 otherwise.
   logic              s, a_nan, b_nan, a_inf, b_inf, a_zero, b_zero;
   omu_fp_pkg::norm_t na, nb;
 
@@ -42,7 +45,7 @@ module omu_fp_div (
     b_zero = 1'b0;
     na     = '0;
     nb     = '0;
-    if (start_i) begin
+    if (en_i) begin
       s      = a_i[31] ^ b_i[31];
       a_nan  = omu_fp_pkg::is_nan(a_i);
       b_nan  = omu_fp_pkg::is_nan(b_i);
@@ -147,5 +150,6 @@ module omu_fp_div (
   assign y_o    = y_q;
 
   `OMU_ASSERT(NoStartWhileBusy_A, !(start_i && busy_q))
+  `OMU_ASSERT(StartNeedsEn_A, !start_i || en_i)
 
 endmodule : omu_fp_div

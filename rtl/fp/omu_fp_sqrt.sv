@@ -12,13 +12,15 @@
 // is in y_o, which then holds until the next start_i: 28 cycles (27 root bits, 1 rounding
 // step) for positive finite operands; special values are ready after the start_i edge.
 // clr_i returns the unit to its reset state (busy_o low, y_o 0) at the next edge, a start_i
-// in the same cycle included.
+// in the same cycle included. en_i must be high with start_i (StartNeedsEn_A): it enables the
+// operand decode.
 `include "omu_assert.svh"
 
 module omu_fp_sqrt (
   input  logic        clk_i,
   input  logic        rst_ni,
   input  logic        clr_i,     // synchronous clear: abandons an operation in progress
+  input  logic        en_i,      // operand decode enabled (operand isolation); high with start_i
   input  logic        start_i,
   input  logic [31:0] a_i,
   output logic        busy_o,
@@ -32,8 +34,8 @@ module omu_fp_sqrt (
   logic [24:0]        m_even;       // significand with the exponent made even
   logic signed [11:0] q_even;
 
-  // Operand decode: only evaluated with start_i, 0 otherwise (operand isolation: the operand
-  // is only used in that cycle).
+  // Operand decode. Operand isolation: only evaluated while en_i (the caller raises it in the
+  // cycles that may start the unit, early in the cycle, unlike start_i), 0 otherwise.
   always_comb begin
     a_nan  = 1'b0;
     a_inf  = 1'b0;
@@ -41,7 +43,7 @@ module omu_fp_sqrt (
     na     = '0;
     m_even = '0;
     q_even = '0;
-    if (start_i) begin
+    if (en_i) begin
       a_nan  = omu_fp_pkg::is_nan(a_i);
       a_inf  = omu_fp_pkg::is_inf(a_i);
       a_zero = omu_fp_pkg::is_zero(a_i);
@@ -149,5 +151,6 @@ module omu_fp_sqrt (
   assign y_o    = y_q;
 
   `OMU_ASSERT(NoStartWhileBusy_A, !(start_i && busy_q))
+  `OMU_ASSERT(StartNeedsEn_A, !start_i || en_i)
 
 endmodule : omu_fp_sqrt

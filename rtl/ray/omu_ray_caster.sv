@@ -127,17 +127,25 @@ module omu_ray_caster #(
   logic        div_start, sqrt_start, sqrt_busy;
   logic [31:0] sqrt_y;
   logic        no_limit, le;
-  // Operand isolation: each combinational unit is enabled only in the front-end states that
-  // use its result (outside them its output is 0 and it evaluates nothing). Adder lane 0 also
-  // sums the squares (FeSum1, FeSum2); lanes 1 and 2 work in FeCheck and FeNewEnd only.
-  logic [2:0]  add_en;
-  logic        mul_en, le_en, fx_en;
-  assign add_en[0]   = (fe_q == FeCheck) || (fe_q == FeSum1) || (fe_q == FeSum2) ||
-                       (fe_q == FeNewEnd);
-  assign add_en[2:1] = {2{(fe_q == FeCheck) || (fe_q == FeNewEnd)}};
-  assign mul_en      = (fe_q == FeSq) || (fe_q == FeScale);
-  assign le_en       = (fe_q == FeCmp);
-  assign fx_en       = (fe_q == FeCheck) || (fe_q == FeEnd);
+  // Operand isolation: each unit is enabled only in the front-end states that use its result
+  // (outside them its output is 0 and it evaluates nothing). Adder lane 0 also sums the
+  // squares (FeSum1, FeSum2); lanes 1 and 2 work in FeCheck and FeNewEnd only. The divider and
+  // the square root decode their operands only in the state that starts them (FeSqrt,
+  // FeCmp). The enables are flip-flops loaded with the decode of the next state, so they
+  // equal the decode of fe_q in every cycle (EnablesFollowState_A) but arrive at the start of
+  // the cycle, and they are independent signals for Yosys: decoded from fe_q they are provably
+  // exclusive, and `share` then merged the barrel shifters of different units behind muxes
+  // (the front end's reg -> reg depth went from 125 to 194 AIG levels).
+  logic [2:0]  add_en_d, add_en_q;
+  logic        mul_en_d, mul_en_q, le_en_d, le_en_q, fx_en_d, fx_en_q, div_en_d, div_en_q;
+
+  function automatic logic [6:0] fe_enables(fe_state_e st);  // {add[2:0], mul, le, fx, div}
+    logic cs;
+    cs = (st == FeCheck) || (st == FeNewEnd);
+    fe_enables = {cs, cs, cs || (st == FeSum1) || (st == FeSum2),
+                  (st == FeSq) || (st == FeScale), st == FeCmp,
+                  (st == FeCheck) || (st == FeEnd), st == FeSqrt};
+  endfunction
 
   always_comb begin
     add_a = end_q;                                   // FeCheck: p - o
@@ -158,13 +166,13 @@ module omu_ray_caster #(
 
   for (genvar i = 0; i < 3; i++) begin : gen_fp
     omu_fp_add u_add (
-      .en_i (add_en[i]),
+      .en_i (add_en_q[i]),
       .a_i  (add_a[32*i +: 32]),
       .b_i  (add_b[32*i +: 32]),
       .y_o  (add_y[32*i +: 32])
     );
     omu_fp_mul u_mul (
-      .en_i (mul_en),
+      .en_i (mul_en_q),
       .a_i  (mul_a[32*i +: 32]),
       .b_i  (mul_b[32*i +: 32]),
       .y_o  (mul_y[32*i +: 32])
@@ -173,6 +181,7 @@ module omu_ray_caster #(
       .clk_i   (clk_i),
       .rst_ni  (rst_ni),
       .clr_i   (clr_i),
+      .en_i    (div_en_q),
       .start_i (div_start),
       .a_i     (dif_q[32*i +: 32]),
       .b_i     (sqrt_y),
@@ -185,6 +194,7 @@ module omu_ray_caster #(
     .clk_i   (clk_i),
     .rst_ni  (rst_ni),
     .clr_i   (clr_i),
+    .en_i    (le_en_q),   // FeCmp: the state of sqrt_start
     .start_i (sqrt_start),
     .a_i     (ns_q),
     .busy_o  (sqrt_busy),
@@ -192,7 +202,7 @@ module omu_ray_caster #(
   );
 
   omu_fp_le_sq u_le (
-    .en_i (le_en),
+    .en_i (le_en_q),
     .s_i  (ns_q),
     .m_i  (mr_q),
     .le_o (le)
@@ -214,7 +224,7 @@ module omu_ray_caster #(
 
   for (genvar i = 0; i < 3; i++) begin : gen_fix
     omu_ray_f2fix #(.FracW(FracW)) u_f2fix (
-      .en_i    (fx_en),
+      .en_i    (fx_en_q),
       .c_i     (fx_in[32*i +: 32]),
       .scale_i (scale_q),
       .ok_o    (fx_ok[i]),
@@ -426,21 +436,38 @@ module omu_ray_caster #(
     endcase
   end
 
+  assign {add_en_d, mul_en_d, le_en_d, fx_en_d, div_en_d} = fe_enables(fe_d);
+
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       fe_q         <= FeIdle;
+      add_en_q     <= '0;
+      mul_en_q     <= 1'b0;
+      le_en_q      <= 1'b0;
+      fx_en_q      <= 1'b0;
+      div_en_q     <= 1'b0;
       prep_valid_q <= 1'b0;
       rej_nan_q    <= 1'b0;
       rej_range_q  <= 1'b0;
       ray_q        <= 1'b0;
     end else if (clr_i) begin
       fe_q         <= FeIdle;
+      add_en_q     <= '0;
+      mul_en_q     <= 1'b0;
+      le_en_q      <= 1'b0;
+      fx_en_q      <= 1'b0;
+      div_en_q     <= 1'b0;
       prep_valid_q <= 1'b0;
       rej_nan_q    <= 1'b0;
       rej_range_q  <= 1'b0;
       ray_q        <= 1'b0;
     end else begin
       fe_q         <= fe_d;
+      add_en_q     <= add_en_d;
+      mul_en_q     <= mul_en_d;
+      le_en_q      <= le_en_d;
+      fx_en_q      <= fx_en_d;
+      div_en_q     <= div_en_d;
       prep_valid_q <= prep_valid_d;
       rej_nan_q    <= rej_nan_d;
       rej_range_q  <= rej_range_d;
@@ -524,5 +551,9 @@ module omu_ray_caster #(
   `OMU_ASSERT(NoSqrtWhileBusy_A, !(sqrt_start && sqrt_busy))
   `OMU_ASSERT(NoDivWhileBusy_A, !(div_start && (div_busy != '0)))
   `OMU_ASSERT(ScaleAfterDiv_A, !(fe_q == FeScale && (div_busy != '0)))
+  // The registered enables equal the decode of the state (FeIdle, the reset state, enables
+  // nothing).
+  `OMU_ASSERT(EnablesFollowState_A,
+              {add_en_q, mul_en_q, le_en_q, fx_en_q, div_en_q} == fe_enables(fe_q))
 
 endmodule : omu_ray_caster

@@ -6,9 +6,9 @@
 // OMU_RAY_UNIT selects it), against the C++ model's functions (omu::sf::*,
 // omu::ray_to_fixed) and, for the float operations, the host FPU too: random operands of
 // every class (normal, subnormal, zero, Inf, NaN, near overflow/underflow, close exponents),
-// bit for bit (any NaN counts as equal to any NaN). The combinational units have an enable
-// (en_i, operand isolation): tied to 1 for the checks, and with en_i = 0 their outputs must
-// be 0 whatever the operands.
+// bit for bit (any NaN counts as equal to any NaN). The units have an enable (en_i, operand
+// isolation): tied to 1 for the checks; with en_i = 0 the combinational units' outputs must
+// be 0 whatever the operands, and a start of the divider or square root is an error.
 // Replay with the OMU_SEED printed in the output.
 #include <gtest/gtest.h>
 
@@ -120,6 +120,7 @@ TEST(OMU_RAY_UNIT_SUITE, MatchesModelAndHost) {
 #elif OMU_RAY_UNIT == OMU_UNIT_FDIV || OMU_RAY_UNIT == OMU_UNIT_FSQRT
   dut->start_i = 0;
   dut->clr_i = 0;
+  dut->en_i = 1;
   dut.reset();
   for (int i = 0; i < 150000; ++i) {
     const uint32_t a = rand_f32(r), b = (i & 1) ? near_f32(r, a) : rand_f32(r);
@@ -292,6 +293,7 @@ TEST(OMU_RAY_UNIT_SUITE, ClearWhileBusyReturnsToReset) {
   omu::Dut<V> dut;
   dut->start_i = 0;
   dut->clr_i = 0;
+  dut->en_i = 1;
   dut.reset();
   for (int i = 0; i < 200; ++i) {
     // Finite, non-zero, positive operands keep the unit busy for its full iteration count.
@@ -333,6 +335,27 @@ TEST(OMU_RAY_UNIT_SUITE, ClearWhileBusyReturnsToReset) {
     EXPECT_EQ(uint32_t(dut->y_o), model) << "a=" << hex(b) << " b=" << hex(a) << " after a clear";
   }
   EXPECT_FALSE(dut.error());
+}
+
+// en_i (operand isolation of the operand decode) low with start_i: a usage error,
+// StartNeedsEn_A fires.
+TEST(OMU_RAY_UNIT_SUITE, StartWithoutEnableIsCaught) {
+  omu::Dut<V> dut;
+  dut->start_i = 0;
+  dut->clr_i = 0;
+  dut->en_i = 0;
+  dut.reset();
+  dut->a_i = 0x40490fdbu;
+#if OMU_RAY_UNIT == OMU_UNIT_FDIV
+  dut->b_i = 0x3fc00000u;
+#endif
+  dut.tick();
+  EXPECT_FALSE(dut.error());
+  dut->start_i = 1;
+  dut.tick();
+  dut->start_i = 0;
+  dut.tick();
+  EXPECT_TRUE(dut.error()) << "StartNeedsEn_A did not fire";
 }
 #endif
 
