@@ -297,23 +297,16 @@ module omu_top #(
     hw2reg.pe_stall     = '0;
     hw2reg.pe_rows_used = '0;
     hw2reg.pe_rows_hwm  = '0;
-    // Operand isolation: the per-PE counters (widened to the registers' 64/32 bits) reach the
-    // register file only in the cycle of an AR handshake, the only cycle its read mux and the
-    // 64-bit snapshot look at them (s_axil_arready is the slave's registered one-cycle
-    // pulse; omu_axil_slave). Elsewhere these fields are 0, so a cycle-based simulator does
-    // not pack the 9 x 8 per-PE fields into hw2reg every cycle.
-    if (s_axil_arready) begin
-      for (int unsigned p = 0; p < NumPes; p++) begin
-        hw2reg.pe_updates[p*64 +: 64] = 64'(cnt_updates[p*CntW +: CntW]);
-        hw2reg.pe_noops[p*64 +: 64]   = 64'(cnt_noops[p*CntW +: CntW]);
-        hw2reg.pe_prunes[p*64 +: 64]  = 64'(cnt_prunes[p*CntW +: CntW]);
-        hw2reg.pe_expands[p*64 +: 64] = 64'(cnt_expands[p*CntW +: CntW]);
-        hw2reg.pe_refused[p*64 +: 64] = 64'(cnt_refused[p*CntW +: CntW]);
-        hw2reg.pe_busy[p*64 +: 64]    = 64'(cnt_busy[p*CntW +: CntW]);
-        hw2reg.pe_stall[p*64 +: 64]   = 64'(cnt_stall[p*CntW +: CntW]);
-        hw2reg.pe_rows_used[p*32 +: 32] = 32'(rows_used[p*RowCntW +: RowCntW]);
-        hw2reg.pe_rows_hwm[p*32 +: 32]  = 32'(rows_hwm[p*RowCntW +: RowCntW]);
-      end
+    for (int unsigned p = 0; p < NumPes; p++) begin
+      hw2reg.pe_updates[p*64 +: 64] = 64'(cnt_updates[p*CntW +: CntW]);
+      hw2reg.pe_noops[p*64 +: 64]   = 64'(cnt_noops[p*CntW +: CntW]);
+      hw2reg.pe_prunes[p*64 +: 64]  = 64'(cnt_prunes[p*CntW +: CntW]);
+      hw2reg.pe_expands[p*64 +: 64] = 64'(cnt_expands[p*CntW +: CntW]);
+      hw2reg.pe_refused[p*64 +: 64] = 64'(cnt_refused[p*CntW +: CntW]);
+      hw2reg.pe_busy[p*64 +: 64]    = 64'(cnt_busy[p*CntW +: CntW]);
+      hw2reg.pe_stall[p*64 +: 64]   = 64'(cnt_stall[p*CntW +: CntW]);
+      hw2reg.pe_rows_used[p*32 +: 32] = 32'(rows_used[p*RowCntW +: RowCntW]);
+      hw2reg.pe_rows_hwm[p*32 +: 32]  = 32'(rows_hwm[p*RowCntW +: RowCntW]);
     end
   end
 
