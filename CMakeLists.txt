@@ -73,16 +73,19 @@ endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/omu.f)
 
 # omu_verilate(<target> TOP <module> [PREFIX <Vname>] [PARAMS <Name>=<Value>...]
-#              [ARGS <verilator args>...] [RTL <extra .sv files>...])
+#              [ARGS <verilator args>...] [RTL <extra .sv files>...] [FAST])
 # Verilates <module> from the file list into <target>, with assertions and FST tracing
 # (--trace-structs: the fields of node words and keys are separate signals in GTKWave).
+# FAST: the speed build instead (omu-sim-fast, docs/simulator-speed.md): no --assert, no trace
+# support, --x-assign fast --x-initial fast, the model's fast-path code at -O3; never with
+# coverage. Every testbench uses the checked build.
 # Each PARAMS entry is written once for both sides: -G<Name>=<Value> for Verilator, the
 # definition OMU_PARAM_<NAME>=<Value> (name upper-cased) for the target's C++ sources, and the
 # target property OMU_PARAM_<NAME> for other targets that need the value.
 # RTL: .sv files outside rtl/omu.f, read after it (they may use its packages); ARGS come
 # before the sources on Verilator's command line (configuration files, options).
 function(omu_verilate target)
-  cmake_parse_arguments(OV "" "TOP;PREFIX" "PARAMS;ARGS;RTL" ${ARGN})
+  cmake_parse_arguments(OV "FAST" "TOP;PREFIX" "PARAMS;ARGS;RTL" ${ARGN})
   if(NOT OV_PREFIX)
     set(OV_PREFIX V${OV_TOP})
   endif()
@@ -98,6 +101,18 @@ function(omu_verilate target)
     target_compile_definitions(${target} PRIVATE OMU_PARAM_${_upper}=${_value})
     set_property(TARGET ${target} PROPERTY OMU_PARAM_${_upper} ${_value})
   endforeach()
+  if(OV_FAST)
+    verilate(${target}
+      TOP_MODULE ${OV_TOP}
+      PREFIX ${OV_PREFIX}
+      SOURCES ${CMAKE_SOURCE_DIR}/lint/omu.vlt ${OMU_RTL_SOURCES} ${OV_RTL}
+      INCLUDE_DIRS ${OMU_RTL_INCDIRS}
+      THREADS ${VL_THREADS}
+      OPT_FAST -O3
+      DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${target}_vl
+      VERILATOR_ARGS -Wall --x-assign fast --x-initial fast ${_gargs} ${OV_ARGS})
+    return()
+  endif()
   set(_cov "")
   if(OMU_COVERAGE)
     set(_cov COVERAGE OPT_SLOW ${OMU_COV_OPT_SLOW} OPT_FAST ${OMU_COV_OPT_FAST})

@@ -50,6 +50,18 @@ omu_verilate(omu-sim TOP omu_top PREFIX Vomu_top PARAMS Rows=${OMU_SIM_ROWS})
 target_compile_definitions(omu-sim PRIVATE OMU_SIM_DEFAULT_INPUT="${CMAKE_SOURCE_DIR}/data/scan.dat.bz2")
 set_target_properties(omu-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# omu-sim-fast: the same program on the speed build of the same RTL (omu_verilate FAST: no
+# SystemVerilog assertions, no waveform support; same cycles and map). `omu-sim --fast` runs it
+# (it must sit next to omu-sim). Not in coverage builds.
+if(NOT OMU_COVERAGE)
+  add_executable(omu-sim-fast tools/omu_sim.cpp)
+  target_link_libraries(omu-sim-fast PRIVATE omu_vsim omu_check omu_io omu_driver omu_ref omu_model CLI11::CLI11)
+  omu_verilate(omu-sim-fast TOP omu_top PREFIX Vomu_top PARAMS Rows=${OMU_SIM_ROWS} FAST)
+  target_compile_definitions(omu-sim-fast PRIVATE OMU_SIM_DEFAULT_INPUT="${CMAKE_SOURCE_DIR}/data/scan.dat.bz2"
+                                                  OMU_SIM_FAST_BUILD=1)
+  set_target_properties(omu-sim-fast PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()
+
 # omu-scangen: the virtual range sensor of the benchmarks (docs/performance.md).
 include(${CMAKE_CURRENT_SOURCE_DIR}/tools/omu_scangen.cmake OPTIONAL)
 

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -40,6 +41,13 @@
 namespace {
 
 constexpr unsigned kBuiltRows = OMU_PARAM_ROWS;
+// omu-sim-fast: the same program on the speed build of the RTL (no assertions, no waveforms).
+#ifdef OMU_SIM_FAST_BUILD
+constexpr bool kFastBuild = true;
+#else
+constexpr bool kFastBuild = false;
+#endif
+constexpr const char* kFastExe = "omu-sim-fast";
 constexpr int kExitOk = 0, kExitMismatch = 1, kExitUsage = 2;
 
 // The synopsis printed with a usage error (--help is generated from the flags, add_flags()).
@@ -47,7 +55,7 @@ const char* kUsage =
     "usage: omu-sim [INPUT] [--res 0.2] [--max-range M] [--mode ray] [--pes 8] [--rows N]\n"
     "               [--check none|final|scan] [--bt OUT.bt] [--ot OUT.ot] [--json REPORT.json]\n"
     "               [--updates FILE] [--trace OUT.fst [--trace-cycles A:B | --trace-at EVENT[@PE]]\n"
-    "               [--trace-span N]] [--clock-ghz 1.0] [--scans A:B] [-q]\n";
+    "               [--trace-span N]] [--clock-ghz 1.0] [--scans A:B] [--fast] [-q]\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -77,6 +85,7 @@ struct Options {
   int trace_event = -1;         // omu::events::Kind
   int trace_pe = -1;            // -1: any PE
   uint64_t trace_span = 200;
+  bool fast = false;            // run omu-sim-fast
 };
 
 // The flags as given, before check_values() turns them into Options.
@@ -155,6 +164,11 @@ void add_flags(CLI::App& app, Options& o, Flags& f) {
       ->type_name("F")->check(kFinite)->capture_default_str();
   app.add_option("--scans", o.scans_text, "only scans A..B-1 (0-based; 'A:', ':B' and 'A' work too).")
       ->type_name("A:B");
+  app.add_flag("--fast", o.fast,
+               "run the speed build (omu-sim-fast, next to omu-sim): the same RTL\n"
+               "verilated without assertions and waveform support; same cycles\n"
+               "and map, RTL assertions not evaluated, no --trace.")
+      ->disable_flag_override();
   app.add_flag("-q,--quiet", o.quiet, "no progress display.");
 }
 
@@ -231,6 +245,30 @@ void check_values(Options& o, const Flags& f) {
   if (o.trace.empty() && (o.trace_cycles_given || !o.trace_at.empty()))
     throw UsageError("--trace-cycles and --trace-at choose the window of --trace OUT.fst: give --trace too");
   if (o.trace_cycles_given && !o.trace_at.empty()) throw UsageError("give either --trace-cycles or --trace-at, not both");
+  if (!o.trace.empty() && (o.fast || kFastBuild))
+    throw UsageError(fmt::format("--trace: {} has no waveform support (verilated without --trace-fst); run omu-sim "
+                                 "without --fast to trace",
+                                 kFastBuild ? kFastExe : "--fast"));
+}
+
+// omu-sim --fast: the same arguments without --fast, run by omu-sim-fast from this
+// executable's directory (exec: its output and exit status are the run's). Returns only if
+// that fails.
+int exec_fast_build(int argc, char** argv) {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::string exe = ((ec ? std::filesystem::path(argv[0]) : self).parent_path() / kFastExe).string();
+  std::vector<char*> args{const_cast<char*>(exe.c_str())};
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--fast") != 0) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  std::fflush(stdout);
+  ::execv(exe.c_str(), args.data());
+  std::fprintf(stderr,
+               "omu-sim: error: --fast runs %s, which cannot be started (%s); build it with: cmake --build build "
+               "--target omu-sim-fast\n",
+               exe.c_str(), std::strerror(errno));
+  return kExitUsage;
 }
 
 // Opens each output once before the (long) run, so that a bad path fails at once.
@@ -700,6 +738,7 @@ void decide_result(omu::SimReport& r) {
     r.exit_code = kExitOk;
     r.result = r.checked ? "PASS: the accelerator's map equals OctoMap's" : "NOT CHECKED (--check none)";
   }
+  if (!r.sim_assertions) r.result += " (fast build: RTL assertions not evaluated)";
 }
 
 // The text report on stdout and the JSON file; false: writing the JSON failed (printed).
@@ -768,6 +807,8 @@ int run(const Options& o) {
   r.protocol_errors = he.protocol;
   r.first_protocol_error = he.first_protocol;
   r.sim_wall_s = d.sim_wall;
+  r.sim_build = kFastBuild ? "fast" : "checked";
+  r.sim_assertions = !kFastBuild;
   decide_result(r);
   r.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
   return write_reports(o, r) ? r.exit_code : kExitUsage;
@@ -789,6 +830,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "omu-sim: error: %s\n%s(omu-sim --help for details)\n", e.what(), kUsage);
     return kExitUsage;
   }
+  if (o.fast && !kFastBuild) return exec_fast_build(argc, argv);
   try {
     return run(o);
   } catch (const std::exception& e) {

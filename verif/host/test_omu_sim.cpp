@@ -276,13 +276,15 @@ TEST(OmuSim, UpdatesEndToEndWithExportAndJson) {
                         "updates_per_s", "wall_s", "sim_wall_s"})
     EXPECT_TRUE(j.contains(k) && j[k].is_number()) << k << " in\n" << j.dump(2);
   for (const char* k : {"input", "format", "mode", "check", "scan_range", "hw_errors", "ot", "bt", "trace", "trace_event",
-                        "first_protocol_error", "result"})
+                        "first_protocol_error", "result", "sim_build"})
     EXPECT_TRUE(j.contains(k) && j[k].is_string()) << k << " in\n" << j.dump(2);
   for (const char* k : {"pe_busy", "pe_updates", "pe_noops", "pe_prunes", "pe_expands", "pe_refused", "pe_stall",
                         "rows_used", "rows_now"})
     EXPECT_TRUE(j.contains(k) && j[k].is_array() && j[k].size() == 8) << k << " in\n" << j.dump(2);  // 8 PEs
   EXPECT_TRUE(j.value("max_range", nlohmann::json(0)).is_null());
   EXPECT_TRUE(j.value("assertion_error", true) == false && j.value("checked", false) == true);
+  EXPECT_EQ(j.value("sim_build", ""), "checked");
+  EXPECT_EQ(j.value("sim_assertions", false), true);
   EXPECT_EQ(j.value("assertion_failures", -1), 0);
   EXPECT_EQ(j.value("protocol_errors", -1), 0);
   ASSERT_TRUE(j.contains("per_scan") && j["per_scan"].is_array() && j["per_scan"].size() == 1);
@@ -436,6 +438,53 @@ TEST(OmuSim, CheckNone) {
   EXPECT_NE(r.out.find("NOT CHECKED"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("at 0.5 GHz"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("vs OctoMap's own"), std::string::npos);
+}
+
+// -------------------------------------------------------------------------------------------
+// The speed build: omu-sim --fast runs omu-sim-fast (no assertions, no waveforms) and must
+// give the same report as the checked build, field for field, but for host time and the
+// fields that name the build.
+// -------------------------------------------------------------------------------------------
+
+TEST(OmuSim, FastBuildGivesTheCheckedBuildsReport) {
+  TempDir dir;
+  omu::PointScan a = small_scan(300, {0.05f, 0.07f, 0.03f}, 21), b = small_scan(200, {0.33f, -0.21f, 0.13f}, 22);
+  omu::write_pcd(dir.path("a.pcd"), a, true);
+  omu::write_pcd(dir.path("b.pcd"), b, true);
+  write_file(dir.path("scans.txt"), "a.pcd 0.05 0.07 0.03 1 0 0 0\nb.pcd 0.33 -0.21 0.13 1 0 0 0\n");
+  const std::string args = q(dir.path("scans.txt")) + " --check scan -q --max-range 3.5";
+  const auto checked = sim(dir, args + " --json " + q(dir.path("c.json")));
+  ASSERT_EQ(checked.status, 0) << checked.out << checked.err;
+  const auto fast = sim(dir, args + " --fast --json " + q(dir.path("f.json")));
+  ASSERT_EQ(fast.status, 0) << fast.out << fast.err;
+  EXPECT_NE(fast.out.find("fast build (RTL assertions not evaluated)"), std::string::npos) << fast.out;
+  nlohmann::json c = read_json(dir.path("c.json")), f = read_json(dir.path("f.json"));
+  EXPECT_EQ(c.value("sim_build", ""), "checked");
+  EXPECT_EQ(f.value("sim_build", ""), "fast");
+  EXPECT_EQ(c.value("sim_assertions", false), true);
+  EXPECT_EQ(f.value("sim_assertions", true), false);
+  EXPECT_EQ(f.value("result", ""), c.value("result", "") + " (fast build: RTL assertions not evaluated)");
+  EXPECT_GT(c.value("cycles", 0u), 0u);
+  EXPECT_GT(c.value("prunes", 0u), 0u);
+  for (const char* k : {"wall_s", "sim_wall_s", "sim_build", "sim_assertions", "result"}) {
+    c.erase(k);
+    f.erase(k);
+  }
+  for (auto it = c.begin(); it != c.end(); ++it)
+    EXPECT_EQ(it.value(), f.value(it.key(), nlohmann::json())) << "field " << it.key() << " differs";
+  EXPECT_EQ(c.size(), f.size());
+}
+
+TEST(OmuSim, FastBuildHasNoWaveforms) {
+  TempDir dir;
+  omu::write_pcd(dir.path("s.pcd"), small_scan(20, {0, 0, 0}, 3), true);
+  for (const std::string& how : {std::string(" --fast"), std::string(" --fast --trace-cycles 0:10")}) {
+    const auto r = sim(dir, q(dir.path("s.pcd")) + how + " --trace " + q(dir.path("t.fst")));
+    EXPECT_EQ(r.status, 2) << how << "\n" << r.out << r.err;
+    EXPECT_NE(r.err.find("no waveform support"), std::string::npos) << r.err;
+  }
+  const auto r = sim(dir, q(dir.path("s.pcd")) + " --fast=0");
+  EXPECT_EQ(r.status, 2) << r.err;
 }
 
 // -------------------------------------------------------------------------------------------

@@ -133,8 +133,9 @@ std::string format_text(const SimReport& r) {
   if (!r.trace_path.empty())
     line("trace", fmt::format("{}: cycles {}..{}{} (gtkwave -a verif/waves/pe.gtkw {})", r.trace_path, r.trace_first,
                               r.trace_last ? r.trace_last - 1 : 0, r.trace_event.empty() ? "" : ", around " + r.trace_event, r.trace_path));
-  line("host", fmt::format("{:.1f} s wall ({:.1f} s simulating the scans: {:.0f} k cycles/s)", r.wall_s, r.sim_wall_s,
-                           r.sim_wall_s > 0 ? double(r.cycles) / r.sim_wall_s / 1e3 : 0.0));
+  line("host", fmt::format("{:.1f} s wall ({:.1f} s simulating the scans: {:.0f} k cycles/s), {} build{}", r.wall_s,
+                           r.sim_wall_s, r.sim_wall_s > 0 ? double(r.cycles) / r.sim_wall_s / 1e3 : 0.0, r.sim_build,
+                           r.sim_assertions ? "" : " (RTL assertions not evaluated)"));
   line("result", r.result);
   return s;
 }
@@ -258,6 +259,8 @@ std::string format_json(const SimReport& r) {
   j["trace_event"] = r.trace_event;
   j["wall_s"] = num(r.wall_s);
   j["sim_wall_s"] = num(r.sim_wall_s);
+  j["sim_build"] = r.sim_build;
+  j["sim_assertions"] = r.sim_assertions;
   j["exit_code"] = r.exit_code;
   j["result"] = r.result;
   // One top-level field per line, each value compact.

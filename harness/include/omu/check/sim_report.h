@@ -90,6 +90,10 @@ struct SimReport {
   std::string trace_event;           // --trace-at: the event the window is centred on
   double wall_s = 0;                 // host time of the whole run
   double sim_wall_s = 0;             // host time spent simulating the scans (not the checks)
+  // Which verilated model ran: "checked" (omu-sim: SystemVerilog assertions on, waveform
+  // support) or "fast" (omu-sim-fast / omu-sim --fast: neither; same cycles and map).
+  std::string sim_build = "checked";
+  bool sim_assertions = true;        // the RTL's assertions were evaluated
   int exit_code = 0;
   std::string result;                // "PASS", "FAIL: ...", "NOT CHECKED"
 };

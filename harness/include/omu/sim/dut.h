@@ -10,6 +10,9 @@
 // error_count(). Verilator's random initial state is seeded from the run seed
 // (omu::run_defaults().rand_seed, omu/sim/run.h), so a run seed replays the initial state too.
 //
+// A model verilated without --trace-fst (the fast build of omu-sim, omu_verilate FAST) has no
+// waveform support: tracing() is false and start_trace() throws.
+//
 // Coverage builds (cmake -DOMU_COVERAGE=ON, make coverage, docs/coverage.md): Verilator defines
 // VM_COVERAGE=1 for the sources of a target verilated with --coverage, and the destructor then
 // writes this Dut's line, toggle and cover-point counts to a file of its own,
@@ -23,13 +26,16 @@
 #pragma once
 
 #include <verilated.h>
+#if VM_TRACE_FST
 #include <verilated_fst_c.h>
+#endif
 
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "omu/sim/events.h"
@@ -137,6 +143,7 @@ class Dut {
   // Start an FST trace into `path` now (e.g. for a cycle window); a trace already open is
   // closed first. stop_trace() closes it. The constructor's trace (OMU_TRACE=1) uses this.
   void start_trace(const std::string& path) {
+#if VM_TRACE_FST
     stop_trace();
     const std::filesystem::path p(path);
     if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
@@ -144,14 +151,23 @@ class Dut {
     fst_ = std::make_unique<VerilatedFstC>();
     model_->trace(fst_.get(), 99);
     fst_->open(trace_path_.c_str());
+#else
+    throw std::runtime_error("no waveform of " + path + ": this model was verilated without --trace-fst");
+#endif
   }
   void stop_trace() {
+#if VM_TRACE_FST
     if (!fst_) return;
     fst_->close();
     fst_.reset();
     std::printf("[omu] trace written: gtkwave %s\n", trace_path_.c_str());
+#endif
   }
+#if VM_TRACE_FST
   bool tracing() const { return fst_ != nullptr; }
+#else
+  bool tracing() const { return false; }
+#endif
   const std::string& trace_path() const { return trace_path_; }
 
   uint64_t cycle() const { return cycle_; }
@@ -183,14 +199,18 @@ class Dut {
   }
 
   void dump() {
+#if VM_TRACE_FST
     if (fst_) fst_->dump(ctx_->time());
+#endif
   }
 
   std::string name_;
   std::unique_ptr<VerilatedContext> ctx_;
   uint64_t seed_;
   std::unique_ptr<Model> model_;
+#if VM_TRACE_FST
   std::unique_ptr<VerilatedFstC> fst_;
+#endif
   std::string trace_path_;
   uint64_t cycle_ = 0;
 };
