@@ -50,6 +50,8 @@ declare -A RANGE=([fr079]=30 [campus]=50 [newcollege]=30)
 WORKLOADS=(fr079 campus newcollege)
 
 t_start=$(date +%s)
+# The tree the bench builds from (the report names it; the tree may move on while the bench runs).
+commit=$(git describe --always --dirty --abbrev=10 2>/dev/null || echo n/a)
 log() { printf 'bench: [%4ds] %s\n' "$(( $(date +%s) - t_start ))" "$*"; }
 
 for m in fr_079 fr_campus new_college; do
@@ -166,6 +168,6 @@ fi
 # ---- 6. the report -----------------------------------------------------------------------------
 wall=$(( $(date +%s) - t_start ))
 log "writing $DOC and $PLOTS/*.png"
-python3 scripts/bench_report.py --bench "$OUT" --doc "$DOC" --plots "$PLOTS" --wall "$wall" --runs "$RUNS" \
+python3 scripts/bench_report.py --bench "$OUT" --doc "$DOC" --plots "$PLOTS" --wall "$wall" --runs "$RUNS" --commit "$commit" \
   --paper ../shared/spec/omu-paper.tex
 log "done in $(( $(date +%s) - t_start )) s"
