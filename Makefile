@@ -28,11 +28,11 @@ CTEST_ARGS ?=
 
 # Debian 12 packages. Keep in sync with docs/ (README "Set up"). z3: make formal; opensta: the
 # SDC check (ctest checks.sta_asic_sdc); nlohmann-json3-dev, libcli11-dev: omu-sim's JSON and flags;
-# lcov: make coverage.
+# lcov: make coverage; gnuplot-nox: the plots of make bench.
 DEB_PKGS := build-essential cmake ccache python3 bzip2 \
             verilator yosys z3 opensta gtkwave \
             liboctomap-dev octomap-tools libpcl-dev libfmt-dev libgtest-dev \
-            nlohmann-json3-dev libcli11-dev lcov
+            nlohmann-json3-dev libcli11-dev lcov gnuplot-nox
 
 # Top modules linted on their own, in file-list order.
 TOPS := omu_sram_1rw omu_fifo omu_ray_caster omu_regs omu_prune_stack omu_pe omu_core omu_top

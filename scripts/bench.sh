@@ -57,7 +57,7 @@ log() { printf 'bench: [%4ds] %s\n' "$(( $(date +%s) - t_start ))" "$*"; }
 for m in fr_079 fr_campus new_college; do
   [ -r "$DATA/octomap_dataset_maps/$m.bt" ] || { echo "bench: $DATA/octomap_dataset_maps/$m.bt missing (OMU_DATA_DIR)" >&2; exit 2; }
 done
-command -v gnuplot >/dev/null || { echo "bench: gnuplot missing (apt-get install gnuplot)" >&2; exit 2; }
+command -v gnuplot >/dev/null || { echo "bench: gnuplot missing (make deps installs it: gnuplot-nox)" >&2; exit 2; }
 
 # ---- 1. tools ----------------------------------------------------------------------------------
 [ -f "$BUILD/CMakeCache.txt" ] || cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
