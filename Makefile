@@ -77,8 +77,16 @@ deps:
 $(BUILD)/CMakeCache.txt:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
+# When an RTL change makes Verilator split a model into other files, the first build after it
+# links the stale file list and the files of the old split still on disk (e.g. "multiple
+# definition of ..._eval_stl"): Verilator's CMake integration re-reads a model's file list only
+# when CMake configures again, which that target's failed build triggers. So the first build
+# keeps going past errors (-k: every such target gets its new list) and a failure is retried
+# once; a real error fails the second time too.
 build: $(BUILD)/CMakeCache.txt
-	cmake --build $(BUILD) -j $(JOBS)
+	cmake --build $(BUILD) -j $(JOBS) -- -k || { \
+	  echo "make build: retrying once (a verilated model's file list may have changed; see the Makefile)"; \
+	  cmake --build $(BUILD) -j $(JOBS); }
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)
