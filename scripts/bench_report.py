@@ -449,7 +449,7 @@ def speed_table(c):
     """The checked and the fast build side by side on the same inputs (bench.sh step 5)."""
     runs = load(os.path.join(c.a.bench, "speed.json"))
     if not runs:
-        return ["Side-by-side speed of the two builds: not measured in this run (BENCH_SPEED=0).\n"]
+        return ["Side-by-side speed of the two builds: not measured in this run (BENCH_SPEED=0, or step 5 of bench.sh did not complete).\n"]
     by = {}
     for r in runs:
         rep = load(os.path.join(c.a.bench, r["report"]))
