@@ -22,7 +22,10 @@ omu_add_host_test(test_mmio SOURCES test_mmio.cpp LIBS omu_driver)
 omu_add_host_test(test_readers SOURCES test_readers.cpp LIBS omu_io)
 omu_add_host_test(test_map_export SOURCES test_map_export.cpp LIBS omu_check omu_io)
 omu_add_host_test(test_omu_sim SOURCES test_omu_sim.cpp LIBS omu_io nlohmann_json::nlohmann_json TIMEOUT 600)
-add_dependencies(test_omu_sim omu-sim omu-sim-fast)
+add_dependencies(test_omu_sim omu-sim)
+if(TARGET omu-sim-fast)  # not in coverage builds (their host tests are not built)
+  add_dependencies(test_omu_sim omu-sim-fast)
+endif()
 target_compile_definitions(test_omu_sim PRIVATE OMU_SIM_BIN="$<TARGET_FILE:omu-sim>"
   OMU_SIM_ROWS=$<TARGET_PROPERTY:omu-sim,OMU_PARAM_ROWS>
   OMU_REPO_ROOT="${CMAKE_SOURCE_DIR}")
