@@ -15,6 +15,7 @@
 #         HOSTOPT  compiler flags of omu_sim.cpp          (default: -O2 -g)
 #         HOSTDEFS extra -D flags for omu_sim.cpp (harness experiments)
 #         PROFILE  1: compile and link with -pg (gprof, verilator_profcfunc)
+#         LDOPT    extra flags of the final link (e.g. -fprofile-generate for a PGO experiment)
 #         RTL      tree whose rtl/ and lint/ are verilated (default: this one)
 #       "base" with no arguments reproduces the CMake build's arguments:
 #         --assert --x-assign unique --x-initial unique --trace-fst --trace-structs
@@ -41,6 +42,7 @@ OPT=${OPT:--O2 -g}
 HOSTOPT=${HOSTOPT:--O2 -g}
 HOSTDEFS=${HOSTDEFS:-}
 PROFILE=${PROFILE:-0}
+LDOPT=${LDOPT:-}
 BASE_ARGS=(--assert --x-assign unique --x-initial unique --trace-fst --trace-structs)
 
 die() { echo "simspeed.sh: $*" >&2; exit 2; }
@@ -79,7 +81,7 @@ link_host() {
     tr ' ' '\n' | grep -v -e 'omu-sim_vl' -e '^$' -e 'omu_sim.cpp.o' -e 'verilated' |
     sed -e "s#^lib\(omu_[a-z]*\)\.a#$BUILD/harness/lib\1.a#" | tr '\n' ' ')
   # shellcheck disable=SC2086
-  (cd "$vl" && g++ $pg -o "$dir/omu-sim" "$dir/omu_sim.o" Vomu_top__ALL.a $globals $link -lz -pthread)
+  (cd "$vl" && g++ $pg $LDOPT -o "$dir/omu-sim" "$dir/omu_sim.o" Vomu_top__ALL.a $globals $link -lz -pthread)
 }
 
 cmd_build() {
@@ -90,7 +92,7 @@ cmd_build() {
   local dir=$OUT/$name
   rm -rf "$dir" && mkdir -p "$dir/vl"
   printf '%s\n' "${vargs[@]}" >"$dir/verilator_args"
-  echo "OPT=$OPT HOSTOPT=$HOSTOPT HOSTDEFS=$HOSTDEFS PROFILE=$PROFILE RTL=$RTL" >"$dir/flags"
+  echo "OPT=$OPT HOSTOPT=$HOSTOPT HOSTDEFS=$HOSTDEFS PROFILE=$PROFILE LDOPT=$LDOPT RTL=$RTL" >"$dir/flags"
   local pg=""
   [[ $PROFILE == 1 ]] && pg="-pg"
   # shellcheck disable=SC2046
