@@ -73,19 +73,24 @@ endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/omu.f)
 
 # omu_verilate(<target> TOP <module> [PREFIX <Vname>] [PARAMS <Name>=<Value>...]
-#              [ARGS <verilator args>...] [RTL <extra .sv files>...] [FAST])
+#              [ARGS <verilator args>...] [RTL <extra .sv files>...]
+#              [FAST [PGO_GENERATE <profile dir> DIRECTORY <name>]])
 # Verilates <module> from the file list into <target>, with assertions and FST tracing
 # (--trace-structs: the fields of node words and keys are separate signals in GTKWave).
 # FAST: the speed build instead (omu-sim-fast, docs/simulator-speed.md): no --assert, no trace
 # support, --x-assign fast --x-initial fast, the model's fast-path code at -O3; never with
 # coverage. Every testbench uses the checked build.
+# PGO_GENERATE: the training half of a profile-guided build (harness/CMakeLists.txt,
+# OMU_SIM_PGO): verilated into <name>_vl, every source of <target> compiled at -O2 and
+# instrumented, the program writing its profile into <profile dir> when it runs;
+# omu_pgo_use() builds the optimised program from the same sources.
 # Each PARAMS entry is written once for both sides: -G<Name>=<Value> for Verilator, the
 # definition OMU_PARAM_<NAME>=<Value> (name upper-cased) for the target's C++ sources, and the
 # target property OMU_PARAM_<NAME> for other targets that need the value.
 # RTL: .sv files outside rtl/omu.f, read after it (they may use its packages); ARGS come
 # before the sources on Verilator's command line (configuration files, options).
 function(omu_verilate target)
-  cmake_parse_arguments(OV "FAST" "TOP;PREFIX" "PARAMS;ARGS;RTL" ${ARGN})
+  cmake_parse_arguments(OV "FAST" "TOP;PREFIX;PGO_GENERATE;DIRECTORY" "PARAMS;ARGS;RTL" ${ARGN})
   if(NOT OV_PREFIX)
     set(OV_PREFIX V${OV_TOP})
   endif()
@@ -102,14 +107,22 @@ function(omu_verilate target)
     set_property(TARGET ${target} PROPERTY OMU_PARAM_${_upper} ${_value})
   endforeach()
   if(OV_FAST)
+    set(_opt OPT_FAST -O3)
+    set(_dir ${target})
+    if(OV_PGO_GENERATE)
+      set(_opt "")
+      set(_dir ${OV_DIRECTORY})
+      omu_pgo_flags(${target} -fprofile-generate=${OV_PGO_GENERATE} -fprofile-update=single)
+      target_link_options(${target} PRIVATE -fprofile-generate=${OV_PGO_GENERATE})
+    endif()
     verilate(${target}
       TOP_MODULE ${OV_TOP}
       PREFIX ${OV_PREFIX}
       SOURCES ${CMAKE_SOURCE_DIR}/lint/omu.vlt ${OMU_RTL_SOURCES} ${OV_RTL}
       INCLUDE_DIRS ${OMU_RTL_INCDIRS}
       THREADS ${VL_THREADS}
-      OPT_FAST -O3
-      DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${target}_vl
+      ${_opt}
+      DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${_dir}_vl
       VERILATOR_ARGS -Wall --x-assign fast --x-initial fast ${_gargs} ${OV_ARGS})
     return()
   endif()
@@ -126,6 +139,38 @@ function(omu_verilate target)
     THREADS ${VL_THREADS}
     DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${target}_vl
     VERILATOR_ARGS --assert -Wall --x-assign unique --x-initial unique --trace-structs ${_gargs} ${OMU_COV_ARGS} ${OV_ARGS})
+endfunction()
+
+# omu_pgo_flags(<target> <flags>...): the compile flags of one half of a profile-guided build.
+# -O2: with a profile it ran 1.5-3 % faster than -O3 here (docs/simulator-speed.md). GCC names
+# a profile file after its object file's path, which -fprofile-prefix-path makes relative to
+# the target's object directory, and checks it against the source file's path: both halves
+# compile the same files (the same path, the same definitions) into objects of the same
+# relative path. Neither goes through ccache (it cannot see the profile an object was built
+# with).
+function(omu_pgo_flags target)
+  target_compile_options(${target} PRIVATE -O2 ${ARGN}
+                         -fprofile-prefix-path=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${target}.dir)
+  set_target_properties(${target} PROPERTIES CXX_COMPILER_LAUNCHER "" C_COMPILER_LAUNCHER "")
+endfunction()
+
+# omu_pgo_use(<target> FROM <training target> PROFILE <profile dir>): <target> compiles the
+# sources of <training target> (omu_verilate ... PGO_GENERATE) with its include directories,
+# definitions and libraries, optimised with the profile in <profile dir>; the caller orders
+# the training run before it (add_dependencies). A source change recompiles both halves, in
+# that order. -fprofile-partial-training: code the training run did not reach stays optimised
+# for speed, not for size.
+function(omu_pgo_use target)
+  cmake_parse_arguments(PU "" "FROM;PROFILE" "" ${ARGN})
+  foreach(_p SOURCES INCLUDE_DIRECTORIES COMPILE_DEFINITIONS LINK_LIBRARIES)
+    get_target_property(_v ${PU_FROM} ${_p})
+    if(_v)
+      set_property(TARGET ${target} APPEND PROPERTY ${_p} ${_v})
+    endif()
+  endforeach()
+  # -Wno-missing-profile: inline functions the instrumented build inlined everywhere have no
+  # profile of their own (~120 warnings); pgo_train.cmake checks the profile files' names.
+  omu_pgo_flags(${target} -fprofile-use=${PU_PROFILE} -fprofile-partial-training -Wno-missing-profile)
 endfunction()
 
 # ---------------------------------------------------------------------------------------------

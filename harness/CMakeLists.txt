@@ -53,12 +53,44 @@ set_target_properties(omu-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY
 # omu-sim-fast: the same program on the speed build of the same RTL (omu_verilate FAST: no
 # SystemVerilog assertions, no waveform support; same cycles and map). `omu-sim --fast` runs it
 # (it must sit next to omu-sim). Not in coverage builds.
+# OMU_SIM_PGO (GCC): omu-sim-fast is built with profile-guided optimisation. The build links
+# omu-sim-fast-train (the same program and model, instrumented), runs it on the first
+# OMU_SIM_PGO_POINTS lines of the embedded scan.dat (harness/cmake/pgo_train.cmake, a few
+# seconds), and compiles omu-sim-fast from the same sources with the profile it wrote; an RTL
+# or harness source change trains again. Same cycles and map as without: only the compiler's
+# code layout, inlining and branch order change (docs/simulator-speed.md).
+option(OMU_SIM_PGO "Profile-guided optimisation of omu-sim-fast (GCC)" ON)
+set(OMU_SIM_PGO_POINTS 2000 CACHE STRING "Lines of scan.dat in omu-sim-fast's PGO training run")
 if(NOT OMU_COVERAGE)
-  add_executable(omu-sim-fast tools/omu_sim.cpp)
-  target_link_libraries(omu-sim-fast PRIVATE omu_vsim omu_check omu_io omu_driver omu_ref omu_model CLI11::CLI11)
-  omu_verilate(omu-sim-fast TOP omu_top PREFIX Vomu_top PARAMS Rows=${OMU_SIM_ROWS} FAST)
-  target_compile_definitions(omu-sim-fast PRIVATE OMU_SIM_DEFAULT_INPUT="${CMAKE_SOURCE_DIR}/data/scan.dat.bz2"
-                                                  OMU_SIM_FAST_BUILD=1)
+  set(_sim_libs omu_vsim omu_check omu_io omu_driver omu_ref omu_model CLI11::CLI11)
+  set(_sim_input "${CMAKE_SOURCE_DIR}/data/scan.dat.bz2")
+  if(OMU_SIM_PGO AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    set(_pgo_dir ${CMAKE_CURRENT_BINARY_DIR}/omu-sim-fast-profile)
+    add_executable(omu-sim-fast-train tools/omu_sim.cpp)
+    target_link_libraries(omu-sim-fast-train PRIVATE ${_sim_libs})
+    omu_verilate(omu-sim-fast-train TOP omu_top PREFIX Vomu_top PARAMS Rows=${OMU_SIM_ROWS} FAST
+                 PGO_GENERATE ${_pgo_dir}/data DIRECTORY omu-sim-fast)
+    target_compile_definitions(omu-sim-fast-train PRIVATE OMU_SIM_DEFAULT_INPUT="${_sim_input}"
+                                                          OMU_SIM_FAST_BUILD=1)
+    add_custom_command(
+      OUTPUT ${_pgo_dir}/trained.stamp
+      COMMAND ${CMAKE_COMMAND} -DTRAIN=$<TARGET_FILE:omu-sim-fast-train> -DINPUT=${_sim_input}
+              -DPOINTS=${OMU_SIM_PGO_POINTS} -DPROFILE_DIR=${_pgo_dir}/data -DWORK=${_pgo_dir}
+              -DSTAMP=${_pgo_dir}/trained.stamp -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/pgo_train.cmake
+      DEPENDS omu-sim-fast-train ${_sim_input} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/pgo_train.cmake
+      COMMENT "omu-sim-fast: PGO training run (${OMU_SIM_PGO_POINTS} lines of scan.dat)"
+      VERBATIM)
+    add_custom_target(omu-sim-fast-profile DEPENDS ${_pgo_dir}/trained.stamp)
+    add_executable(omu-sim-fast)
+    omu_pgo_use(omu-sim-fast FROM omu-sim-fast-train PROFILE ${_pgo_dir}/data)
+    add_dependencies(omu-sim-fast omu-sim-fast-profile)
+  else()
+    add_executable(omu-sim-fast tools/omu_sim.cpp)
+    target_link_libraries(omu-sim-fast PRIVATE ${_sim_libs})
+    omu_verilate(omu-sim-fast TOP omu_top PREFIX Vomu_top PARAMS Rows=${OMU_SIM_ROWS} FAST)
+    target_compile_definitions(omu-sim-fast PRIVATE OMU_SIM_DEFAULT_INPUT="${_sim_input}"
+                                                    OMU_SIM_FAST_BUILD=1)
+  endif()
   set_target_properties(omu-sim-fast PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
 
