@@ -77,16 +77,10 @@ deps:
 $(BUILD)/CMakeCache.txt:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-# When an RTL change makes Verilator split a model into other files, the first build after it
-# links the stale file list and the files of the old split still on disk (e.g. "multiple
-# definition of ..._eval_stl"): Verilator's CMake integration re-reads a model's file list only
-# when CMake configures again, which that target's failed build triggers. So the first build
-# keeps going past errors (-k: every such target gets its new list) and a failure is retried
-# once; a real error fails the second time too.
+# scripts/cmake_build.sh retries a failed build once: the first build after an RTL change that
+# makes Verilator split a model into other files links a stale file list (see the script).
 build: $(BUILD)/CMakeCache.txt
-	cmake --build $(BUILD) -j $(JOBS) -- -k || { \
-	  echo "make build: retrying once (a verilated model's file list may have changed; see the Makefile)"; \
-	  cmake --build $(BUILD) -j $(JOBS); }
+	scripts/cmake_build.sh $(BUILD) -j $(JOBS)
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) $(CTEST_ARGS)
@@ -114,7 +108,7 @@ gls: build
 	OMU_GLS_WINDOW=0x7fffffff $(BUILD)/verif/gls/test_pe_gls --gtest_filter='PeGls.RealScan*'
 
 gls-top: $(BUILD)/CMakeCache.txt
-	cmake --build $(BUILD) -j $(JOBS) --target test_top_gls
+	scripts/cmake_build.sh $(BUILD) -j $(JOBS) --target test_top_gls
 	$(BUILD)/verif/gls/test_top_gls
 
 bench: $(BUILD)/CMakeCache.txt

@@ -77,7 +77,7 @@ else
     cmake -S . -B "$BUILD/bench-sim" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMU_SIM_ROWS="$ROWS" >/dev/null
   fi
   log "building omu-sim and omu-sim-fast with $ROWS rows per bank in $BUILD/bench-sim (minutes if their sources changed)"
-  cmake --build "$BUILD/bench-sim" -j1 --target omu-sim omu-sim-fast >/dev/null
+  scripts/cmake_build.sh "$BUILD/bench-sim" -j1 --target omu-sim omu-sim-fast >/dev/null
 fi
 SIM_FAST=$(dirname "$SIM")/omu-sim-fast
 case ${BENCH_SIM_BUILD:-fast} in

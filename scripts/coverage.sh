@@ -63,7 +63,7 @@ done
 
 echo "== coverage: build $BUILD (-DOMU_COVERAGE=ON)"
 cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMU_COVERAGE=ON >/dev/null || exit 1
-cmake --build "$BUILD" -j "$JOBS" --target omu_coverage_tbs || exit 1
+"$ROOT/scripts/cmake_build.sh" "$BUILD" -j "$JOBS" --target omu_coverage_tbs || exit 1
 built=$(date +%s)
 
 echo "== coverage: ctest (excluded: labels checks, formal; -E '$EXCLUDE')"

@@ -51,7 +51,7 @@ if [ -z "${SOAK_NO_BUILD:-}" ]; then
   [ -f "$BUILD/CMakeCache.txt" ] || cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo || exit 1
   targets=""
   for l in $LEVELS; do targets="$targets test_soak_$l"; done
-  cmake --build "$BUILD" -j "${JOBS:-2}" --target $targets || exit 1
+  "$ROOT/scripts/cmake_build.sh" "$BUILD" -j "${JOBS:-2}" --target $targets || exit 1
 fi
 
 run_level() {
