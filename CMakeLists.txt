@@ -169,7 +169,7 @@ function(omu_pgo_use target)
     endif()
   endforeach()
   # -Wno-missing-profile: inline functions the instrumented build inlined everywhere have no
-  # profile of their own (~120 warnings); pgo_train.cmake checks the profile files' names.
+  # profile of their own (~120 warnings); pgo_train.cmake fails the build if no profile was written.
   omu_pgo_flags(${target} -fprofile-use=${PU_PROFILE} -fprofile-partial-training -Wno-missing-profile)
 endfunction()
 

@@ -64,14 +64,19 @@ set(OMU_SIM_PGO_POINTS 2000 CACHE STRING "Lines of scan.dat in omu-sim-fast's PG
 if(NOT OMU_COVERAGE)
   set(_sim_libs omu_vsim omu_check omu_io omu_driver omu_ref omu_model CLI11::CLI11)
   set(_sim_input "${CMAKE_SOURCE_DIR}/data/scan.dat.bz2")
+  # The program and its model: omu-sim-fast itself, or with PGO its instrumented training twin.
+  set(_fast omu-sim-fast)
+  set(_pgo_args "")
+  set(_pgo_dir ${CMAKE_CURRENT_BINARY_DIR}/omu-sim-fast-profile)
   if(OMU_SIM_PGO AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    set(_pgo_dir ${CMAKE_CURRENT_BINARY_DIR}/omu-sim-fast-profile)
-    add_executable(omu-sim-fast-train tools/omu_sim.cpp)
-    target_link_libraries(omu-sim-fast-train PRIVATE ${_sim_libs})
-    omu_verilate(omu-sim-fast-train TOP omu_top PREFIX Vomu_top PARAMS Rows=${OMU_SIM_ROWS} FAST
-                 PGO_GENERATE ${_pgo_dir}/data DIRECTORY omu-sim-fast)
-    target_compile_definitions(omu-sim-fast-train PRIVATE OMU_SIM_DEFAULT_INPUT="${_sim_input}"
-                                                          OMU_SIM_FAST_BUILD=1)
+    set(_fast omu-sim-fast-train)
+    set(_pgo_args PGO_GENERATE ${_pgo_dir}/data DIRECTORY omu-sim-fast)
+  endif()
+  add_executable(${_fast} tools/omu_sim.cpp)
+  target_link_libraries(${_fast} PRIVATE ${_sim_libs})
+  omu_verilate(${_fast} TOP omu_top PREFIX Vomu_top PARAMS Rows=${OMU_SIM_ROWS} FAST ${_pgo_args})
+  target_compile_definitions(${_fast} PRIVATE OMU_SIM_DEFAULT_INPUT="${_sim_input}" OMU_SIM_FAST_BUILD=1)
+  if(_pgo_args)
     add_custom_command(
       OUTPUT ${_pgo_dir}/trained.stamp
       COMMAND ${CMAKE_COMMAND} -DTRAIN=$<TARGET_FILE:omu-sim-fast-train> -DINPUT=${_sim_input}
@@ -84,12 +89,6 @@ if(NOT OMU_COVERAGE)
     add_executable(omu-sim-fast)
     omu_pgo_use(omu-sim-fast FROM omu-sim-fast-train PROFILE ${_pgo_dir}/data)
     add_dependencies(omu-sim-fast omu-sim-fast-profile)
-  else()
-    add_executable(omu-sim-fast tools/omu_sim.cpp)
-    target_link_libraries(omu-sim-fast PRIVATE ${_sim_libs})
-    omu_verilate(omu-sim-fast TOP omu_top PREFIX Vomu_top PARAMS Rows=${OMU_SIM_ROWS} FAST)
-    target_compile_definitions(omu-sim-fast PRIVATE OMU_SIM_DEFAULT_INPUT="${_sim_input}"
-                                                    OMU_SIM_FAST_BUILD=1)
   endif()
   set_target_properties(omu-sim-fast PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
