@@ -197,7 +197,7 @@ module omu_top #(
   logic                      pe_err_clear;
   logic [CntW-1:0]           cnt_dispatched;
   logic [NumPes*CntW-1:0]    cnt_updates, cnt_noops, cnt_prunes, cnt_expands, cnt_refused;
-  logic [NumPes*CntW-1:0]    cnt_busy, cnt_stall;
+  logic [NumPes*CntW-1:0]    cnt_busy, cnt_stall, cnt_rd_words, cnt_wr_words;
   logic [NumPes*RowCntW-1:0] rows_used, rows_hwm;
 
   omu_core #(
@@ -234,6 +234,8 @@ module omu_top #(
     .cnt_refused_o    (cnt_refused),
     .cnt_busy_o       (cnt_busy),
     .cnt_stall_o      (cnt_stall),
+    .cnt_rd_words_o   (cnt_rd_words),
+    .cnt_wr_words_o   (cnt_wr_words),
     .rows_used_o      (rows_used),
     .rows_hwm_o       (rows_hwm)
   );
@@ -295,6 +297,8 @@ module omu_top #(
     hw2reg.pe_refused   = '0;
     hw2reg.pe_busy      = '0;
     hw2reg.pe_stall     = '0;
+    hw2reg.pe_rd_words  = '0;
+    hw2reg.pe_wr_words  = '0;
     hw2reg.pe_rows_used = '0;
     hw2reg.pe_rows_hwm  = '0;
     for (int unsigned p = 0; p < NumPes; p++) begin
@@ -305,6 +309,8 @@ module omu_top #(
       hw2reg.pe_refused[p*64 +: 64] = 64'(cnt_refused[p*CntW +: CntW]);
       hw2reg.pe_busy[p*64 +: 64]    = 64'(cnt_busy[p*CntW +: CntW]);
       hw2reg.pe_stall[p*64 +: 64]   = 64'(cnt_stall[p*CntW +: CntW]);
+      hw2reg.pe_rd_words[p*64 +: 64] = 64'(cnt_rd_words[p*CntW +: CntW]);
+      hw2reg.pe_wr_words[p*64 +: 64] = 64'(cnt_wr_words[p*CntW +: CntW]);
       hw2reg.pe_rows_used[p*32 +: 32] = 32'(rows_used[p*RowCntW +: RowCntW]);
       hw2reg.pe_rows_hwm[p*32 +: 32]  = 32'(rows_hwm[p*RowCntW +: RowCntW]);
     end

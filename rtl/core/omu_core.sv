@@ -66,6 +66,8 @@ module omu_core #(
   output logic [NumPes*CntW-1:0]    cnt_refused_o,
   output logic [NumPes*CntW-1:0]    cnt_busy_o,
   output logic [NumPes*CntW-1:0]    cnt_stall_o,
+  output logic [NumPes*CntW-1:0]    cnt_rd_words_o,   // bank words read (PE path caches)
+  output logic [NumPes*CntW-1:0]    cnt_wr_words_o,   // bank words written
   output logic [NumPes*RowCntW-1:0] rows_used_o,
   output logic [NumPes*RowCntW-1:0] rows_hwm_o
 );
@@ -203,6 +205,8 @@ module omu_core #(
       .cnt_expands_o (cnt_expands_o[p*CntW +: CntW]),
       .cnt_refused_o (cnt_refused_o[p*CntW +: CntW]),
       .cnt_busy_o    (cnt_busy_o[p*CntW +: CntW]),
+      .cnt_rd_words_o (cnt_rd_words_o[p*CntW +: CntW]),
+      .cnt_wr_words_o (cnt_wr_words_o[p*CntW +: CntW]),
       .rows_used_o   (rows_used_o[p*RowCntW +: RowCntW]),
       .rows_hwm_o    (rows_hwm_o[p*RowCntW +: RowCntW]),
       .event_o       (pe_event)

@@ -7,35 +7,45 @@
 //
 // Memory layout
 //   bank i, row r: node word (omu_pkg::node_t) of child i of the node whose ptr is r.
-//   row 0, bank 0: the PE root (the depth-1 node); banks 1..7 of row 0 are unused.
+//   The PE root (the depth-1 node) is a register (root_word_o); row 0 is not used for nodes.
 //   Rows 1..Rows-1 are allocated on demand: from the prune stack first, then never-used rows
 //   in increasing order. A pruned node's row goes back on the stack.
 //   A leaf word is {ptr 0, tags 0, lo}. An inner word is {ptr, tags, lo = max of children}.
+//
+// Path cache
+//   Slot s (1..15) holds one row of tree level s+1 (the children of a depth-s node): its row
+//   number, its 8 words and a dirty bit per word. A row can only ever sit in the slot of its
+//   level, so a row is in the cache at most once. A walk for key k takes level j+1 from slot j
+//   when the slot is valid and holds the row W_j(k).ptr (a hit); only the first missing level
+//   is read from the banks (one level per cycle, the read data bypassed into the walk). The
+//   cache is write-back: a slot is written to the banks (its dirty words only) when another
+//   row of its level replaces it, or before an OpRead; a row freed by a prune is dropped from
+//   its slot unwritten. Everything a walk needs (the words of the path and their siblings) is
+//   in the slots, so the walk up writes registers only. An update whose terminal node is
+//   cached costs one cycle when it is a no-op (OctoMap's early abort).
 //
 // Request port (valid/ready; req_i must hold while req_valid_i & !req_ready_o):
 //   OpUpdate  key + hit: one updateNode(key, hit ? cfg_hit_i : cfg_miss_i). No response.
 //   OpQuery   key: search(key); one response (status, depth, log-odds).
 //   OpRead    row = {key.y, key.x}, bank = key.z[2:0]: one response with that node word
-//             (0 for a row outside the memory).
-//   OpClear   empties the map and the allocator, clears the sticky overflow. No response.
-// Requests are executed one at a time in arrival order, so a query or read sees every
-// request accepted before it.
+//             (row 0 bank 0: the PE root word; 0 for a row outside the memory).
+//   OpClear   empties the map, the cache and the allocator, clears the sticky overflow.
+// Requests enter a 2-entry queue (req_ready_o = queue not full, a registered signal) with the
+// configuration inputs sampled at that moment, and are executed one at a time in arrival
+// order, so a query or read sees every request accepted before it.
 // Response port (valid/ready; rsp_o holds while rsp_valid_o & !rsp_ready_i).
 //
-// Configuration inputs are sampled when a request is accepted.
-//
 // clr_i (soft reset) is a synchronous clear: at the next edge the PE is in its reset state
-// (empty map and allocator, counters 0, overflow_o low); a request or response handshaking in
-// that cycle is dropped. The banks keep their contents (not needed: the map is empty).
+// (empty map, cache and queue, counters 0, overflow_o low); a request or response
+// handshaking in that cycle is dropped.
 //
 // Memory full: an update that needs more new rows than are free is refused before it
 // changes anything; overflow_o (sticky until err_clear_i or OpClear) and cnt_refused_o
 // record it. Updates that need no new row keep working.
 //
-// Timing of one update (cycles from acceptance to ready again): one cycle per level walked
-// down (a row read per level, all 8 banks at once), one per row allocated, one per level
-// written back on the way up; the walk up stops at the first ancestor whose word does not
-// change. A no-op update (leaf already at the clamp) costs the walk down only.
+// The order of allocations and prunes is that of the uncached PE (levels allocated top down,
+// prunes pushed leaf first, one request after the other), so the rows and the words of the
+// live nodes are exactly those of omu::PeModel; rows on the free stack may hold older data.
 `include "omu_assert.svh"
 
 module omu_pe #(
@@ -70,7 +80,7 @@ module omu_pe #(
   output logic                  overflow_o,   // sticky: an update was refused (memory full)
   input  logic                  err_clear_i,  // clears overflow_o
   output logic                  root_valid_o, // the PE root (depth-1 node) exists
-  output omu_pkg::word_t        root_word_o,  // copy of row 0, bank 0
+  output omu_pkg::word_t        root_word_o,  // the PE root word
 
   // Counters (cleared by rst_ni and clr_i, not by OpClear)
   output logic [CntW-1:0]       cnt_updates_o,
@@ -79,6 +89,8 @@ module omu_pe #(
   output logic [CntW-1:0]       cnt_expands_o,
   output logic [CntW-1:0]       cnt_refused_o,
   output logic [CntW-1:0]       cnt_busy_o,
+  output logic [CntW-1:0]       cnt_rd_words_o,  // bank words read
+  output logic [CntW-1:0]       cnt_wr_words_o,  // bank words written
   output logic [RowCntW-1:0]    rows_used_o,  // rows holding nodes, row 0 included
   output logic [RowCntW-1:0]    rows_hwm_o,   // high-water mark of rows_used_o
 
@@ -89,19 +101,19 @@ module omu_pe #(
 
   localparam int unsigned NB = omu_pkg::NumBanks;
   localparam int unsigned LW = omu_pkg::LogOddsW;
-  localparam int unsigned Levels = omu_pkg::TreeDepth;  // path entries, index = depth - 1
-  // Depths of the PE's subtree: the PE root (depth 1) down to the leaves (TreeDepth = 16).
-  localparam logic [omu_pkg::DepthW-1:0] DepthRoot = omu_pkg::DepthW'(1);
-  localparam logic [omu_pkg::DepthW-1:0] DepthLeaf = omu_pkg::DepthW'(omu_pkg::TreeDepth);
-  localparam logic [omu_pkg::DepthW-1:0] DepthLast = DepthLeaf - omu_pkg::DepthW'(1);
+  localparam int unsigned Levels = omu_pkg::TreeDepth;  // levels 1..16, index = level - 1
+  localparam int unsigned SW = RowW + 32;  // slot word: {ptr[RowW-1:0], tags, lo}
+  localparam int unsigned KW = 3 * omu_pkg::KeyW;
+  localparam int unsigned QW = 2 + KW + 4 * LW;  // queue entry: op, key, delta, clamps, threshold
+  localparam logic [3:0] LeafIdx = 4'(Levels - 1);
 
-  typedef logic [NB*LW-1:0] rowvals_t;  // the 8 log-odds of one row, bank i at [16i +: 16]
+  typedef logic [SW-1:0]    sword_t;
+  typedef logic [NB*SW-1:0] srow_t;
 
   typedef enum logic [2:0] {
-    StIdle,      // waiting for a request
-    StDown,      // rdata holds row R_d of the path; decide, then read the next row
+    StWalk,      // the queue head is decided: walk the cache, read a level, or finish
     StAlloc,     // take one new row per level below the terminal node
-    StUp,        // write back one level per cycle, leaf first
+    StUp,        // recompute one ancestor per cycle, leaf parent first
     StReadWait,  // rdata holds the word of an OpRead
     StRsp        // response waiting for rsp_ready_i
   } state_e;
@@ -109,14 +121,12 @@ module omu_pe #(
   // ---------------------------------------------------------------------------------------
   // Helpers
   // ---------------------------------------------------------------------------------------
-  // Index of the child of the depth-`depth` node on the path to `k` (computeChildIdx).
-  // k is an omu_pkg::key_t passed as a vector ({z, y, x}; Yosys 0.23 cannot select struct
-  // members of a function argument).
-  function automatic logic [2:0] key_child(logic [3*omu_pkg::KeyW-1:0] k, logic [4:0] depth);
+  // Index of the child of the depth-`depth` node on the path to `k` (computeChildIdx), i.e.
+  // the bank of the depth-(depth+1) node in its row. k is an omu_pkg::key_t as a vector
+  // ({z, y, x}; Yosys 0.23 cannot select struct members of a function argument).
+  function automatic logic [2:0] key_child(logic [3*omu_pkg::KeyW-1:0] k, logic [3:0] depth);
     logic [3:0] b;
-    b = 4'(DepthLast - depth);
-    // Bit b of each axis as the LSB of a shift (a cycle-based simulator does one shift per
-    // axis, without the bounds checks of a variable bit select).
+    b = 4'(4'd15 - depth);
     key_child = {1'(k[47:32] >> b), 1'(k[31:16] >> b), 1'(k[15:0] >> b)};
   endfunction
 
@@ -124,218 +134,302 @@ module omu_pe #(
     leaf_tag = ($signed(lo) >= $signed(thres)) ? omu_pkg::TagOccupied : omu_pkg::TagFree;
   endfunction
 
-  function automatic logic [LW-1:0] row_val(rowvals_t v, logic [2:0] i);
-    row_val = v[i*LW +: LW];
+  function automatic logic [LW-1:0] clamp_add(logic [LW-1:0] lo, logic [LW-1:0] d,
+                                              logic [LW-1:0] cmin, logic [LW-1:0] cmax);
+    logic signed [LW:0] s;
+    s = $signed({lo[LW-1], lo}) + $signed({d[LW-1], d});
+    if (s < $signed({cmin[LW-1], cmin})) clamp_add = cmin;
+    else if (s > $signed({cmax[LW-1], cmax})) clamp_add = cmax;
+    else clamp_add = s[LW-1:0];
   endfunction
+
+  function automatic omu_pkg::word_t to_word(sword_t s);
+    to_word = {32'(s[SW-1:32]), s[31:0]};
+  endfunction
+
+  function automatic logic [3:0] popcount8(logic [NB-1:0] v);
+    popcount8 = '0;
+    for (int unsigned i = 0; i < NB; i++) popcount8 = popcount8 + 4'(v[i]);
+  endfunction
+
+  // ---------------------------------------------------------------------------------------
+  // Request queue (the head is the request in progress; popped when it is finished)
+  // ---------------------------------------------------------------------------------------
+  logic               q_valid, q_pop;
+  logic [QW-1:0]      q_in, q_out;
+  logic [1:0]         h_op;
+  logic [KW-1:0]      hk;
+  logic [LW-1:0]      h_delta, h_cmin, h_cmax, h_thres;
+
+  assign q_in = {req_i.op, req_i.key, (req_i.hit ? cfg_hit_i : cfg_miss_i), cfg_clamp_min_i,
+                 cfg_clamp_max_i, cfg_occ_thres_i};
+
+  omu_fifo #(
+    .Depth(2),
+    .Width(QW)
+  ) u_queue (
+    .clk_i,
+    .rst_ni,
+    .clr_i       (clr_i),
+    .in_valid_i  (req_valid_i),
+    .in_ready_o  (req_ready_o),
+    .in_data_i   (q_in),
+    .out_valid_o (q_valid),
+    .out_ready_i (q_pop),
+    .out_data_o  (q_out),
+    .count_o     (),
+    .full_o      (),
+    .empty_o     ()
+  );
+
+  assign h_op    = q_out[QW-1 -: 2];
+  assign hk      = q_out[4*LW +: KW];
+  assign h_delta = q_out[3*LW +: LW];
+  assign h_cmin  = q_out[2*LW +: LW];
+  assign h_cmax  = q_out[LW +: LW];
+  assign h_thres = q_out[0 +: LW];
 
   // ---------------------------------------------------------------------------------------
   // State
   // ---------------------------------------------------------------------------------------
   state_e state_d, state_q;
-  logic [1:0]         op_d, op_q;
-  omu_pkg::key_t      key_d, key_q;
-  logic [LW-1:0]      delta_d, delta_q, cmin_d, cmin_q, cmax_d, cmax_q, thres_d, thres_q;
-  logic [omu_pkg::DepthW-1:0] depth_d, depth_q;   // level being walked (1..16)
-  logic [4:0]         dterm_d, dterm_q;   // depth of the terminal node of the walk down
+  logic [3:0]         lvl_d, lvl_q;       // StAlloc/StUp: index (level - 1) of the node
+  logic [3:0]         tidx_d, tidx_q;     // index of the terminal node of the walk
   logic               expand_d, expand_q; // terminal node was pruned: rows below are expanded
   logic [LW-1:0]      tlo_d, tlo_q;       // log-odds of the pruned terminal node
-  omu_pkg::word_t     par_d, par_q;       // W_{d-1} during the walk down
-  logic [31:0]        cw_d, cw_q;         // {tags, lo} of the level below's new word (walk up)
-
-  // Path: entry l (= depth - 1) describes the node W_{l+1} and the row R_{l+1} holding it.
-  logic [RowW-1:0]    prow_q [Levels];    // R_{l+1}
-  omu_pkg::word_t     pword_q [Levels];   // W_{l+1} as read (or as initialised by StAlloc)
-  rowvals_t           pvals_q [Levels];   // the 8 log-odds of R_{l+1}
-  logic [Levels-1:0]  pfresh_q;           // R_{l+1} was allocated by this update
-
-  logic               path_we_row, path_we_word, path_we_vals, path_we_fresh;
-  logic [3:0]         path_row_idx, path_word_idx, path_vals_idx, path_fresh_idx;
-  logic [RowW-1:0]    path_row_val;
-  omu_pkg::word_t     path_word_val;
-  rowvals_t           path_vals_val;
-  logic               path_fresh_val;
-  logic               path_we_word2;      // second word write port (StAlloc: next level)
-  logic [3:0]         path_word2_idx;
-  omu_pkg::word_t     path_word2_val;
+  logic               fill_d, fill_q;     // the bank read data is row fill_row_q of slot fill_idx_q
+  logic [3:0]         fill_idx_d, fill_idx_q;
+  logic [RowW-1:0]    fill_row_d, fill_row_q;
 
   logic [RowCntW-1:0] next_unused_d, next_unused_q;
   logic               root_valid_d, root_valid_q;
-  omu_pkg::word_t     root_word_d, root_word_q;
+  sword_t             root_word_d, root_word_q;  // the PE root
   logic               overflow_d, overflow_q;
   omu_pkg::pe_rsp_t   rsp_d, rsp_q;
 
   logic [CntW-1:0]    cnt_updates_q, cnt_noops_q, cnt_prunes_q, cnt_expands_q, cnt_refused_q;
-  logic [CntW-1:0]    cnt_busy_q;
-  logic               inc_update, inc_noop, inc_prune, inc_expand, inc_refused;
+  logic [CntW-1:0]    cnt_busy_q, cnt_rd_q, cnt_wr_q;
+  logic               inc_noop, inc_prune, inc_expand, inc_refused;
+
+  // Path cache (index s = level - 1; slot 0 is unused: the PE root is root_word_q)
+  logic [Levels-1:0]  slot_v_q;            // slot holds a row
+  logic [RowW-1:0]    slot_row_q [Levels]; // its row number
+  srow_t              slot_w_q [Levels];   // its 8 words
+  logic [NB-1:0]      slot_d_q [Levels];   // dirty words
+  logic               slot_clear;          // OpClear: every slot invalid
+  // Two write ports per cycle; port 2 wins on the same slot. _we writes valid and dirty,
+  // _wdat the row number and the words.
+  logic               p1_we, p1_wdat, p1_v, p2_we, p2_wdat, p2_v;
+  logic [3:0]         p1_idx, p2_idx;
+  logic [RowW-1:0]    p1_row, p2_row;
+  srow_t              p1_words, p2_words;
+  logic [NB-1:0]      p1_dirty, p2_dirty;
 
   // Banks
   logic [NB-1:0]      bank_req, bank_we;
   logic [RowW-1:0]    bank_addr;
   omu_pkg::word_t     bank_wdata [NB];
   omu_pkg::word_t     bank_rdata [NB];
+  srow_t              rd_row;              // the read data as slot words
 
   // Prune stack
   logic               stk_push, stk_pop, stk_clear, stk_empty, stk_full;
   logic [RowW-1:0]    stk_push_data, stk_top;
   logic [RowCntW-1:0] stk_count;
 
+  always_comb begin
+    for (int unsigned b = 0; b < NB; b++) rd_row[b*SW +: SW] = {bank_rdata[b][32 +: RowW], bank_rdata[b][31:0]};
+  end
+
   // ---------------------------------------------------------------------------------------
-  // Datapath views
+  // The walk (StWalk, head is an update or a query): for every level j = l + 1 the word
+  // W_j(k) of the path of the head's key k from the slots (level 1: the root register; the
+  // slot being filled: the read data), whether it exists and is inner, and whether the slot
+  // of level j holds the row its parent points to. The walk reaches level j when every
+  // level above is inner and hit; it ends at the first level that is not inner (the
+  // terminal: a leaf, a pruned node or a missing node) or whose child row is not cached (a
+  // miss: that row is read next).
   // ---------------------------------------------------------------------------------------
-  logic [3:0]         lvl;            // depth_q - 1
-  logic [2:0]         bank_cur;       // bank of W_d in R_d (0 for the PE root)
-  logic [2:0]         bank_child;     // bank of W_{d+1} in R_{d+1}
-  omu_pkg::node_t     w_cur;          // W_d from the read data (StDown)
-  rowvals_t           rd_vals;        // values of the row just read
-  logic               w_exists;
+  logic               walk_on;
+  sword_t             wv [Levels];
+  logic [2:0]         wc [Levels];        // bank of W_j in its row
+  logic [Levels-1:0]  wex, winn, whit, wreach, wterm, wmiss;
+  logic [LW-1:0]      t_lo;               // the terminal's log-odds
+  logic               t_ex;               // the terminal node exists
+  logic [3:0]         t_idx, m_idx;       // terminal index; index of the inner node missed
+  logic [RowW-1:0]    m_ptr;              // row to read
   logic [4:0]         need_rows;
   logic [RowCntW:0]   avail_rows;
   logic               noop;
-  logic [RowW-1:0]    alloc_row;      // row taken in StAlloc
+  logic [LW-1:0]      leaf_lo;            // the terminal's new value (terminal at a leaf)
+  logic               leaf_tags;          // the depth-16 word of the walk has child tags
 
-  assign lvl        = 4'(depth_q - 5'd1);
-  assign bank_cur   = (depth_q == DepthRoot) ? 3'd0 : key_child(key_q, 5'(depth_q - 5'd1));
+  assign walk_on = (state_q == StWalk) && q_valid &&
+                   (h_op == omu_pkg::OpUpdate || h_op == omu_pkg::OpQuery);
 
-  // Operand isolation, as for the walk up below: the views of the row just read are used in
-  // StDown only (the control's StDown branch, the refuse event, the assertions on StDown);
-  // elsewhere they are 0.
   always_comb begin
-    rd_vals    = '0;
-    w_cur      = '0;
-    w_exists   = 1'b0;
-    need_rows  = '0;
-    avail_rows = '0;
-    noop       = 1'b0;
-    if (state_q == StDown) begin
-      for (int unsigned i = 0; i < NB; i++) begin
-        rd_vals[i*LW +: LW] = bank_rdata[i][LW-1:0];
+    for (int unsigned l = 0; l < Levels; l++) begin
+      wv[l] = '0;
+      wc[l] = '0;
+    end
+    wex = '0;  winn = '0;  whit = '0;  wreach = '0;  wterm = '0;  wmiss = '0;
+    t_lo = '0;  t_ex = 1'b0;  t_idx = '0;  m_idx = '0;  m_ptr = '0;
+    need_rows = '0;  avail_rows = '0;  noop = 1'b0;  leaf_lo = '0;  leaf_tags = 1'b0;
+    if (walk_on) begin
+      wv[0]   = root_word_q;
+      wex[0]  = root_valid_q;
+      whit[0] = 1'b1;
+      for (int unsigned l = 1; l < Levels; l++) begin
+        wc[l] = key_child(hk, 4'(l));
+        if (fill_q && fill_idx_q == 4'(l)) begin
+          wv[l]   = rd_row[wc[l]*SW +: SW];
+          whit[l] = (fill_row_q == wv[l-1][32 +: RowW]);
+        end else begin
+          wv[l]   = slot_w_q[l][wc[l]*SW +: SW];
+          whit[l] = slot_v_q[l] && (slot_row_q[l] == wv[l-1][32 +: RowW]);
+        end
+        wex[l] = (wv[l-1][16 + 2*wc[l] +: 2] != omu_pkg::TagUnknown);
       end
-      w_cur = bank_rdata[bank_cur];
-      w_exists = (depth_q == DepthRoot) ? root_valid_q
-                 : (par_q[16 + 2*bank_cur +: 2] != omu_pkg::TagUnknown);
-      need_rows  = DepthLeaf - depth_q;
+      for (int unsigned l = 0; l < Levels - 1; l++) begin
+        winn[l] = wex[l] && (wv[l][31:16] != '0);
+      end
+      wreach[0] = 1'b1;
+      for (int unsigned l = 1; l < Levels; l++) begin
+        wreach[l] = wreach[l-1] && winn[l-1] && whit[l];
+      end
+      for (int unsigned l = 0; l < Levels; l++) begin
+        wterm[l] = wreach[l] && !winn[l];
+        if (l < Levels - 1) wmiss[l] = wreach[l] && winn[l] && !whit[l+1];
+        if (wterm[l]) begin
+          t_lo   = wv[l][LW-1:0];
+          t_ex   = wex[l];
+          t_idx  = 4'(l);
+        end
+        if (wmiss[l]) begin
+          m_idx = 4'(l);
+          m_ptr = wv[l][32 +: RowW];
+        end
+      end
+      leaf_tags  = (wv[LeafIdx][31:16] != '0);
+      need_rows  = 5'(LeafIdx - t_idx);
       avail_rows = (RowCntW+1)'(stk_count) + (RowCntW+1)'(Rows) - (RowCntW+1)'(next_unused_q);
-      noop = w_exists &&
-          ((!delta_q[LW-1] && ($signed(w_cur.lo) >= $signed(cmax_q))) ||
-           ((delta_q[LW-1] || delta_q == '0) && ($signed(w_cur.lo) <= $signed(cmin_q))));
+      noop = t_ex &&
+          ((!h_delta[LW-1] && ($signed(t_lo) >= $signed(h_cmax))) ||
+           ((h_delta[LW-1] || h_delta == '0) && ($signed(t_lo) <= $signed(h_cmin))));
+      leaf_lo = clamp_add(t_ex ? t_lo : '0, h_delta, h_cmin, h_cmax);
     end
   end
 
-  // Walk up, level j = depth_q: the new word of W_j.
-  omu_pkg::node_t     up_old;         // W_j before this update (pword)
-  rowvals_t           up_vals;        // row R_{j+1} with the new child value
-  logic [15:0]        up_tags;        // W_j's tags with the new child tag
+  // ---------------------------------------------------------------------------------------
+  // The walk up, level j = lvl_q + 1 (1..15): the new word of W_j from its children row
+  // (slot j, which holds the updated child W_{j+1}) and its old word.
+  // ---------------------------------------------------------------------------------------
+  logic               up_on;
+  logic [2:0]         up_bank;        // bank of W_j in its row (slot j - 1)
+  logic [2:0]         up_cbank;       // bank of W_{j+1} in the children row
+  sword_t             up_old;
+  srow_t              up_row;         // children row
+  logic [31:0]        up_child;       // {tags, lo} of W_{j+1}
   logic [1:0]         up_ctag;
-  logic [15:0]        up_child_tags;
-  logic [LW-1:0]      up_child_lo;
+  logic [15:0]        up_tags;
   logic               up_all_leaf, up_all_eq, up_prune;
   logic [LW-1:0]      up_max;
-  logic               up_max_valid;
-  omu_pkg::node_t     up_new;
-  logic [LW-1:0]      up_sum_lo;
-  logic signed [LW:0] up_sum;
+  sword_t             up_new;
   logic               up_early;       // unchanged ancestor: stop without writing
-  omu_pkg::word_t     fill_word;      // siblings of a fresh row
 
-  // Operand isolation: the walk-up datapath is only used in StUp (its outputs feed the StUp
-  // branch of the control and the prune event, which happens only in StUp). Outside StUp the
-  // whole block is skipped and its outputs are 0, so a cycle-based simulator does not evaluate
-  // it while the PE is idle or walks down, and in silicon it does not toggle.
+  // Max of the existing children: a balanced tree of three levels.
+  logic [NB-1:0]      mx_v1;  logic [NB*LW-1:0] mx_l1;
+  logic [3:0]         mx_v2;  logic [4*LW-1:0]  mx_l2;
+  logic [1:0]         mx_v3;  logic [2*LW-1:0]  mx_l3;
+
+  assign up_on = (state_q == StUp);
+
   always_comb begin
-    bank_child = '0;
-    up_old = '0;
-    up_child_tags = '0;
-    up_child_lo = '0;
-    up_ctag = '0;
-    up_sum = '0;
-    up_sum_lo = '0;
-    up_tags = '0;
-    up_vals = '0;
-    up_all_leaf = 1'b0;
-    up_all_eq = 1'b0;
-    up_max = '0;
-    up_max_valid = 1'b0;
-    up_prune = 1'b0;
-    up_new = '0;
-    up_early = 1'b0;
-    fill_word = '0;
-    if (state_q == StUp) begin
-      bank_child = key_child(key_q, depth_q);
-      up_old = pword_q[lvl];
-      up_child_tags = cw_q[31:16];
-      up_child_lo   = cw_q[LW-1:0];
-      up_ctag = (up_child_tags != '0) ? omu_pkg::TagInner : leaf_tag(up_child_lo, thres_q);
-      up_sum = $signed({up_old.lo[LW-1], up_old.lo}) + $signed({delta_q[LW-1], delta_q});
-      if (up_sum < $signed({cmin_q[LW-1], cmin_q})) begin
-        up_sum_lo = cmin_q;
-      end else if (up_sum > $signed({cmax_q[LW-1], cmax_q})) begin
-        up_sum_lo = cmax_q;
-      end else begin
-        up_sum_lo = up_sum[LW-1:0];
-      end
-
-      up_tags = up_old.tags;
-      up_tags[2*bank_child +: 2] = up_ctag;
-      up_vals = pvals_q[depth_q[3:0]];  // row R_{j+1} is path entry j
-      up_vals[bank_child*LW +: LW] = up_child_lo;
+    up_bank = '0;  up_cbank = '0;  up_old = '0;  up_row = '0;  up_child = '0;  up_ctag = '0;
+    up_tags = '0;  up_all_leaf = 1'b0;  up_all_eq = 1'b0;  up_prune = 1'b0;  up_max = '0;
+    up_new = '0;  up_early = 1'b0;
+    mx_v1 = '0;  mx_l1 = '0;  mx_v2 = '0;  mx_l2 = '0;  mx_v3 = '0;  mx_l3 = '0;
+    if (up_on) begin
+      up_bank  = (lvl_q == 4'd0) ? 3'd0 : key_child(hk, lvl_q);
+      up_cbank = key_child(hk, 4'(lvl_q + 4'd1));
+      up_old   = (lvl_q == 4'd0) ? root_word_q : slot_w_q[lvl_q][up_bank*SW +: SW];
+      up_row   = slot_w_q[4'(lvl_q + 4'd1)];
+      up_child = up_row[up_cbank*SW +: 32];
+      up_ctag  = (up_child[31:16] != '0) ? omu_pkg::TagInner : leaf_tag(up_child[LW-1:0], h_thres);
+      up_tags  = up_old[31:16];
+      up_tags[2*up_cbank +: 2] = up_ctag;
       up_all_leaf = 1'b1;
-      up_all_eq = 1'b1;
+      up_all_eq   = 1'b1;
       for (int unsigned i = 0; i < NB; i++) begin
         if (up_tags[2*i +: 2] == omu_pkg::TagUnknown || up_tags[2*i +: 2] == omu_pkg::TagInner) begin
           up_all_leaf = 1'b0;
         end
-        if (row_val(up_vals, 3'(i)) != row_val(up_vals, 3'd0)) begin
-          up_all_eq = 1'b0;
-        end
-        if (up_tags[2*i +: 2] != omu_pkg::TagUnknown &&
-            (!up_max_valid || $signed(row_val(up_vals, 3'(i))) > $signed(up_max))) begin
-          up_max = row_val(up_vals, 3'(i));
-          up_max_valid = 1'b1;
-        end
+        if (up_row[i*SW +: LW] != up_row[0 +: LW]) up_all_eq = 1'b0;
+        mx_v1[i] = (up_tags[2*i +: 2] != omu_pkg::TagUnknown);
+        mx_l1[i*LW +: LW] = up_row[i*SW +: LW];
       end
+      for (int unsigned i = 0; i < 4; i++) begin
+        mx_v2[i] = mx_v1[2*i] || mx_v1[2*i+1];
+        mx_l2[i*LW +: LW] =
+            (!mx_v1[2*i] || (mx_v1[2*i+1] &&
+             $signed(mx_l1[(2*i+1)*LW +: LW]) > $signed(mx_l1[2*i*LW +: LW])))
+            ? mx_l1[(2*i+1)*LW +: LW] : mx_l1[2*i*LW +: LW];
+      end
+      for (int unsigned i = 0; i < 2; i++) begin
+        mx_v3[i] = mx_v2[2*i] || mx_v2[2*i+1];
+        mx_l3[i*LW +: LW] =
+            (!mx_v2[2*i] || (mx_v2[2*i+1] &&
+             $signed(mx_l2[(2*i+1)*LW +: LW]) > $signed(mx_l2[2*i*LW +: LW])))
+            ? mx_l2[(2*i+1)*LW +: LW] : mx_l2[2*i*LW +: LW];
+      end
+      up_max = (!mx_v3[0] || (mx_v3[1] && $signed(mx_l3[LW +: LW]) > $signed(mx_l3[0 +: LW])))
+               ? mx_l3[LW +: LW] : mx_l3[0 +: LW];
       up_prune = up_all_leaf && up_all_eq;
-
-      if (depth_q == DepthLeaf) begin
-        up_new.lo = up_sum_lo;
-      end else if (up_prune) begin
-        up_new.lo = row_val(up_vals, 3'd0);
+      if (up_prune) begin
+        up_new[LW-1:0] = up_row[0 +: LW];
       end else begin
-        up_new.ptr  = up_old.ptr;
-        up_new.tags = up_tags;
-        up_new.lo   = up_max;
+        up_new = {up_old[SW-1:32], up_tags, up_max};
       end
-      up_early = (depth_q < dterm_q) && (up_new == up_old);
-
-      if (expand_q) begin
-        fill_word[LW-1:0] = tlo_q;
-      end
+      up_early = (lvl_q < tidx_q) && (up_new == up_old);
     end
   end
 
   // ---------------------------------------------------------------------------------------
   // Control
   // ---------------------------------------------------------------------------------------
+  logic [RowW-1:0]    alloc_row;      // row taken in StAlloc
+  logic [3:0]         wb_idx;         // slot to write back (eviction or flush)
+  logic               wb_any;         // OpRead: some slot is dirty
+  logic               rd_in_range;    // OpRead row inside the memory
+
+  always_comb begin
+    wb_any = 1'b0;
+    wb_idx = '0;
+    for (int l = Levels - 1; l >= 1; l--) begin
+      if (slot_v_q[l] && slot_d_q[l] != '0) begin
+        wb_any = 1'b1;
+        wb_idx = 4'(l);
+      end
+    end
+  end
+  assign rd_in_range = ({hk[31:16], hk[15:0]} < 32'(Rows));
+
   always_comb begin
     state_d       = state_q;
-    op_d          = op_q;
-    key_d         = key_q;
-    delta_d       = delta_q;
-    cmin_d        = cmin_q;
-    cmax_d        = cmax_q;
-    thres_d       = thres_q;
-    depth_d       = depth_q;
-    dterm_d       = dterm_q;
+    lvl_d         = lvl_q;
+    tidx_d        = tidx_q;
     expand_d      = expand_q;
     tlo_d         = tlo_q;
-    par_d         = par_q;
-    cw_d          = cw_q;
+    fill_d        = 1'b0;
+    fill_idx_d    = fill_idx_q;
+    fill_row_d    = fill_row_q;
     next_unused_d = next_unused_q;
     root_valid_d  = root_valid_q;
     root_word_d   = root_word_q;
     overflow_d    = overflow_q;
     rsp_d         = rsp_q;
 
-    req_ready_o   = 1'b0;
+    q_pop         = 1'b0;
     bank_req      = '0;
     bank_we       = '0;
     bank_addr     = '0;
@@ -345,104 +439,129 @@ module omu_pe #(
     stk_pop       = 1'b0;
     stk_clear     = 1'b0;
     stk_push_data = '0;
+    slot_clear    = 1'b0;
 
-    path_we_row   = 1'b0;  path_row_idx   = '0;  path_row_val   = '0;
-    path_we_word  = 1'b0;  path_word_idx  = '0;  path_word_val  = '0;
-    path_we_word2 = 1'b0;  path_word2_idx = '0;  path_word2_val = '0;
-    path_we_vals  = 1'b0;  path_vals_idx  = '0;  path_vals_val  = '0;
-    path_we_fresh = 1'b0;  path_fresh_idx = '0;  path_fresh_val = 1'b0;
+    // Port 1: the fill of the read data (StWalk), a new row (StAlloc), an invalidation (StUp)
+    p1_we = 1'b0;  p1_wdat = 1'b0;  p1_v = 1'b0;  p1_idx = '0;  p1_row = '0;  p1_words = '0;
+    p1_dirty = '0;
+    if (fill_q) begin
+      p1_we = 1'b1;  p1_wdat = 1'b1;  p1_v = 1'b1;  p1_idx = fill_idx_q;  p1_row = fill_row_q;
+      p1_words = rd_row;
+    end
+    // Port 2: a word write (the leaf, an ancestor, a parent's new pointer) or a write-back
+    p2_we = 1'b0;  p2_wdat = 1'b0;  p2_v = 1'b0;  p2_idx = '0;  p2_row = '0;  p2_words = '0;
+    p2_dirty = '0;
 
-    inc_update = 1'b0;  inc_noop = 1'b0;  inc_prune = 1'b0;  inc_expand = 1'b0;
-    inc_refused = 1'b0;
+    inc_noop = 1'b0;  inc_prune = 1'b0;  inc_expand = 1'b0;  inc_refused = 1'b0;
     alloc_row = '0;
 
     if (err_clear_i) overflow_d = 1'b0;
 
     unique case (state_q)
-      StIdle: begin
-        req_ready_o = 1'b1;
-        if (req_valid_i) begin
-          op_d    = req_i.op;
-          key_d   = req_i.key;
-          delta_d = req_i.hit ? cfg_hit_i : cfg_miss_i;
-          cmin_d  = cfg_clamp_min_i;
-          cmax_d  = cfg_clamp_max_i;
-          thres_d = cfg_occ_thres_i;
-          unique case (req_i.op)
+      StWalk: begin
+        if (q_valid) begin
+          unique case (h_op)
             omu_pkg::OpUpdate, omu_pkg::OpQuery: begin
-              inc_update = (req_i.op == omu_pkg::OpUpdate);
-              // Read the PE root (row 0, bank 0).
-              bank_req[0] = 1'b1;
-              depth_d = DepthRoot;
-              path_we_row = 1'b1;  path_row_idx = 4'd0;  path_row_val = '0;
-              path_we_fresh = 1'b1;  path_fresh_idx = 4'd0;  path_fresh_val = 1'b0;
-              par_d = '0;
-              state_d = StDown;
+              if (wmiss != '0) begin
+                if (slot_v_q[m_idx + 4'd1] && slot_d_q[m_idx + 4'd1] != '0) begin
+                  // The slot of the missing level holds another dirty row: write it back
+                  // first (its dirty words), then read next cycle.
+                  bank_addr = slot_row_q[m_idx + 4'd1];
+                  for (int unsigned b = 0; b < NB; b++) begin
+                    bank_req[b]   = slot_d_q[m_idx + 4'd1][b];
+                    bank_we[b]    = slot_d_q[m_idx + 4'd1][b];
+                    bank_wdata[b] = to_word(slot_w_q[m_idx + 4'd1][b*SW +: SW]);
+                  end
+                  p2_we = 1'b1;  p2_idx = m_idx + 4'd1;  p2_v = 1'b1;  p2_dirty = '0;
+                end else begin
+                  bank_req   = '1;
+                  bank_addr  = m_ptr;
+                  fill_d     = 1'b1;
+                  fill_idx_d = m_idx + 4'd1;
+                  fill_row_d = m_ptr;
+                end
+              end else if (h_op == omu_pkg::OpQuery) begin
+                rsp_d = '0;
+                rsp_d.op = omu_pkg::OpQuery;
+                rsp_d.depth = 5'(t_idx) + 5'd1;
+                if (t_ex) begin
+                  rsp_d.status = leaf_tag(t_lo, h_thres);
+                  rsp_d.lo = t_lo;
+                end else begin
+                  rsp_d.status = omu_pkg::TagUnknown;
+                end
+                q_pop = 1'b1;
+                state_d = StRsp;
+              end else if (noop) begin
+                inc_noop = 1'b1;
+                q_pop = 1'b1;
+              end else if ((RowCntW+1)'(need_rows) > avail_rows) begin
+                inc_refused = 1'b1;
+                overflow_d = 1'b1;
+                q_pop = 1'b1;
+              end else begin
+                tidx_d   = t_idx;
+                expand_d = t_ex;   // a terminal node that exists above the leaves is pruned
+                tlo_d    = t_ex ? t_lo : '0;
+                if (t_idx == LeafIdx) begin
+                  // The leaf (existing or new, in a cached row): its new value now.
+                  p2_we = 1'b1;  p2_wdat = 1'b1;  p2_v = 1'b1;  p2_idx = LeafIdx;
+                  if (fill_q && fill_idx_q == LeafIdx) begin
+                    p2_row = fill_row_q;  p2_words = rd_row;  p2_dirty = '0;
+                  end else begin
+                    p2_row = slot_row_q[LeafIdx];  p2_words = slot_w_q[LeafIdx];
+                    p2_dirty = slot_d_q[LeafIdx];
+                  end
+                  p2_words[wc[LeafIdx]*SW +: SW] = {RowW'(0), 16'h0, leaf_lo};
+                  p2_dirty[wc[LeafIdx]] = 1'b1;
+                  lvl_d   = LeafIdx - 4'd1;
+                  state_d = StUp;
+                end else begin
+                  lvl_d   = t_idx;
+                  state_d = StAlloc;
+                end
+              end
             end
             omu_pkg::OpRead: begin
-              if ({req_i.key.y, req_i.key.x} < 32'(Rows)) begin
-                bank_req[req_i.key.z[2:0]] = 1'b1;
-                bank_addr = RowW'({req_i.key.y, req_i.key.x});
+              if (wb_any) begin
+                // Flush: the banks must hold every cached word before a readback.
+                bank_addr = slot_row_q[wb_idx];
+                for (int unsigned b = 0; b < NB; b++) begin
+                  bank_req[b]   = slot_d_q[wb_idx][b];
+                  bank_we[b]    = slot_d_q[wb_idx][b];
+                  bank_wdata[b] = to_word(slot_w_q[wb_idx][b*SW +: SW]);
+                end
+                p2_we = 1'b1;  p2_idx = wb_idx;  p2_v = 1'b1;  p2_dirty = '0;
+              end else if ({hk[31:16], hk[15:0]} == 32'd0 && hk[34:32] == 3'd0) begin
+                rsp_d = '0;
+                rsp_d.op = omu_pkg::OpRead;
+                rsp_d.word = to_word(root_word_q);
+                q_pop = 1'b1;
+                state_d = StRsp;
+              end else begin
+                if (rd_in_range) begin
+                  bank_req[hk[34:32]] = 1'b1;
+                  bank_addr = RowW'({hk[31:16], hk[15:0]});
+                end
+                state_d = StReadWait;
               end
-              state_d = StReadWait;
             end
             default: begin  // OpClear
               stk_clear     = 1'b1;
+              slot_clear    = 1'b1;
               next_unused_d = RowCntW'(1);
               root_valid_d  = 1'b0;
               root_word_d   = '0;
               overflow_d    = 1'b0;
+              q_pop         = 1'b1;
             end
           endcase
         end
       end
 
-      StDown: begin
-        // Record W_d and the row's values.
-        path_we_word = 1'b1;  path_word_idx = lvl;
-        path_word_val = w_exists ? w_cur : '0;
-        path_we_vals = 1'b1;  path_vals_idx = lvl;  path_vals_val = rd_vals;
-        if (w_exists && depth_q != DepthLeaf && w_cur.tags != '0) begin
-          // Inner node: read its children row.
-          bank_req  = '1;
-          bank_addr = w_cur.ptr[RowW-1:0];
-          par_d     = w_cur;
-          depth_d   = depth_q + 5'd1;
-          path_we_row = 1'b1;  path_row_idx = 4'(depth_q);  path_row_val = w_cur.ptr[RowW-1:0];
-          path_we_fresh = 1'b1;  path_fresh_idx = 4'(depth_q);  path_fresh_val = 1'b0;
-        end else if (op_q == omu_pkg::OpQuery) begin
-          // Terminal: leaf at depth 16, pruned node, or missing node.
-          rsp_d = '0;
-          rsp_d.op = omu_pkg::OpQuery;
-          rsp_d.depth = depth_q;
-          if (w_exists) begin
-            rsp_d.status = leaf_tag(w_cur.lo, thres_q);
-            rsp_d.lo = w_cur.lo;
-          end else begin
-            rsp_d.status = omu_pkg::TagUnknown;
-          end
-          state_d = StRsp;
-        end else if (noop) begin
-          inc_noop = 1'b1;
-          state_d = StIdle;
-        end else if ((RowCntW+1)'(need_rows) > avail_rows) begin
-          inc_refused = 1'b1;
-          overflow_d = 1'b1;
-          state_d = StIdle;
-        end else begin
-          dterm_d  = depth_q;
-          expand_d = w_exists;   // a terminal node that exists below depth 16 is pruned
-          tlo_d    = w_exists ? w_cur.lo : '0;
-          if (depth_q == DepthLeaf) begin
-            state_d = StUp;
-          end else begin
-            state_d = StAlloc;
-          end
-        end
-      end
-
       StAlloc: begin
-        // Level depth_q (dterm..15): new row for the children of W_d, R_{d+1}.
+        // Level lvl_q + 1 (the terminal down to depth 15): a new row for its children, in
+        // slot lvl_q + 1; the row it replaces there is written back (dirty words) meanwhile.
         if (!stk_empty) begin
           alloc_row = stk_top;
           stk_pop = 1'b1;
@@ -451,81 +570,101 @@ module omu_pe #(
           next_unused_d = next_unused_q + RowCntW'(1);
         end
         inc_expand = expand_q;
-        path_we_row = 1'b1;  path_row_idx = 4'(depth_q);  path_row_val = alloc_row;
-        path_we_fresh = 1'b1;  path_fresh_idx = 4'(depth_q);  path_fresh_val = 1'b1;
-        path_we_vals = 1'b1;  path_vals_idx = 4'(depth_q);
-        path_vals_val = expand_q ? {NB{tlo_q}} : '0;
-        // W_d gets its children row; an expanded node gets 8 leaf children of its value.
-        path_we_word = 1'b1;  path_word_idx = lvl;
-        path_word_val = '0;
-        path_word_val[63:32] = 32'(alloc_row);
-        if (expand_q) begin
-          path_word_val[31:16] = {NB{leaf_tag(tlo_q, thres_q)}};
-          path_word_val[LW-1:0] = tlo_q;
+        if (slot_v_q[lvl_q + 4'd1] && slot_d_q[lvl_q + 4'd1] != '0) begin
+          bank_addr = slot_row_q[lvl_q + 4'd1];
+          for (int unsigned b = 0; b < NB; b++) begin
+            bank_req[b]   = slot_d_q[lvl_q + 4'd1][b];
+            bank_we[b]    = slot_d_q[lvl_q + 4'd1][b];
+            bank_wdata[b] = to_word(slot_w_q[lvl_q + 4'd1][b*SW +: SW]);
+          end
         end
-        // W_{d+1} starts as a leaf: value 0 (created) or the pruned value (expanded).
-        path_we_word2 = 1'b1;  path_word2_idx = 4'(depth_q);
-        path_word2_val = '0;
-        if (expand_q) path_word2_val[LW-1:0] = tlo_q;
-        if (depth_q == DepthLast) begin
-          depth_d = DepthLeaf;
+        // The new row: 8 leaves of the pruned value (expansion) or 8 empty words (new path),
+        // every word dirty; in the leaf row the path's leaf gets its new value now.
+        p1_we = 1'b1;  p1_wdat = 1'b1;  p1_v = 1'b1;  p1_idx = lvl_q + 4'd1;  p1_row = alloc_row;
+        p1_dirty = '1;
+        for (int unsigned b = 0; b < NB; b++) begin
+          p1_words[b*SW +: SW] = {RowW'(0), 16'h0, (expand_q ? tlo_q : LW'(0))};
+        end
+        if (lvl_q == LeafIdx - 4'd1) begin
+          p1_words[key_child(hk, LeafIdx)*SW +: SW] =
+              {RowW'(0), 16'h0, clamp_add(tlo_q, h_delta, h_cmin, h_cmax)};
+        end
+        // W_j gets the new row; an expanded node gets 8 leaf children of its value.
+        if (lvl_q == 4'd0) begin
+          root_word_d = '0;
+          root_word_d[32 +: RowW] = alloc_row;
+          if (expand_q) begin
+            root_word_d[31:16] = {NB{leaf_tag(tlo_q, h_thres)}};
+            root_word_d[LW-1:0] = tlo_q;
+          end
+        end else begin
+          p2_we = 1'b1;  p2_wdat = 1'b1;  p2_v = 1'b1;  p2_idx = lvl_q;
+          p2_row = slot_row_q[lvl_q];  p2_words = slot_w_q[lvl_q];
+          p2_dirty = slot_d_q[lvl_q];
+          p2_words[key_child(hk, lvl_q)*SW +: SW] =
+              {alloc_row, (expand_q ? {NB{leaf_tag(tlo_q, h_thres)}} : 16'h0),
+               (expand_q ? tlo_q : LW'(0))};
+          p2_dirty[key_child(hk, lvl_q)] = 1'b1;
+        end
+        if (lvl_q == LeafIdx - 4'd1) begin
           state_d = StUp;
         end else begin
-          depth_d = depth_q + 5'd1;
+          lvl_d = lvl_q + 4'd1;
         end
       end
 
       StUp: begin
         if (!up_early) begin
-          bank_addr = prow_q[lvl];
-          for (int unsigned i = 0; i < NB; i++) begin
-            bank_wdata[i] = (3'(i) == bank_cur) ? up_new : fill_word;
-            if (3'(i) == bank_cur || pfresh_q[lvl]) begin
-              bank_req[i] = 1'b1;
-              bank_we[i] = 1'b1;
-            end
-          end
-          if (depth_q == DepthRoot) begin
+          if (lvl_q == 4'd0) begin
             root_valid_d = 1'b1;
             root_word_d  = up_new;
+          end else begin
+            p2_we = 1'b1;  p2_wdat = 1'b1;  p2_v = 1'b1;  p2_idx = lvl_q;
+            p2_row = slot_row_q[lvl_q];  p2_words = slot_w_q[lvl_q];
+            p2_dirty = slot_d_q[lvl_q];
+            p2_words[up_bank*SW +: SW] = up_new;
+            p2_dirty[up_bank] = 1'b1;
           end
         end
-        if (depth_q != DepthLeaf && up_prune) begin
+        if (up_prune) begin
+          // The children row is freed: off the cache unwritten, onto the stack.
           stk_push = 1'b1;
-          stk_push_data = prow_q[depth_q[3:0]];
+          stk_push_data = slot_row_q[lvl_q + 4'd1];
           inc_prune = 1'b1;
+          p1_we = 1'b1;  p1_idx = lvl_q + 4'd1;  p1_v = 1'b0;  p1_dirty = '0;
         end
-        cw_d = up_new[31:0];
-        if (up_early || depth_q == DepthRoot) begin
-          state_d = StIdle;
+        if (up_early || lvl_q == 4'd0) begin
+          q_pop = 1'b1;
+          state_d = StWalk;
         end else begin
-          depth_d = depth_q - 5'd1;
+          lvl_d = lvl_q - 4'd1;
         end
       end
 
       StReadWait: begin
         rsp_d = '0;
         rsp_d.op = omu_pkg::OpRead;
-        if ({key_q.y, key_q.x} < 32'(Rows)) begin
-          rsp_d.word = bank_rdata[key_q.z[2:0]];
+        if (rd_in_range) begin
+          rsp_d.word = bank_rdata[hk[34:32]];
         end
+        q_pop = 1'b1;
         state_d = StRsp;
       end
 
       StRsp: begin
-        if (rsp_ready_i) state_d = StIdle;
+        if (rsp_ready_i) state_d = StWalk;
       end
 
-      default: state_d = StIdle;
+      default: state_d = StWalk;
     endcase
   end
 
   assign rsp_valid_o  = (state_q == StRsp);
   assign rsp_o        = rsp_q;
-  assign idle_o       = (state_q == StIdle);
+  assign idle_o       = (state_q == StWalk) && !q_valid;
   assign overflow_o   = overflow_q;
   assign root_valid_o = root_valid_q;
-  assign root_word_o  = root_word_q;
+  assign root_word_o  = to_word(root_word_q);
   assign rows_used_o  = next_unused_q - stk_count;
   assign rows_hwm_o   = next_unused_q;
   assign cnt_updates_o = cnt_updates_q;
@@ -534,25 +673,26 @@ module omu_pe #(
   assign cnt_expands_o = cnt_expands_q;
   assign cnt_refused_o = cnt_refused_q;
   assign cnt_busy_o    = cnt_busy_q;
+  assign cnt_rd_words_o = cnt_rd_q;
+  assign cnt_wr_words_o = cnt_wr_q;
 
   // ---------------------------------------------------------------------------------------
   // Registers
   // ---------------------------------------------------------------------------------------
+  logic inc_update, busy;
+  assign inc_update = req_valid_i && req_ready_o && (req_i.op == omu_pkg::OpUpdate);
+  assign busy = (state_q != StWalk) || q_valid;
+
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      state_q       <= StIdle;
-      op_q          <= '0;
-      key_q         <= '0;
-      delta_q       <= '0;
-      cmin_q        <= '0;
-      cmax_q        <= '0;
-      thres_q       <= '0;
-      depth_q       <= DepthRoot;
-      dterm_q       <= DepthRoot;
+      state_q       <= StWalk;
+      lvl_q         <= '0;
+      tidx_q        <= '0;
       expand_q      <= 1'b0;
       tlo_q         <= '0;
-      par_q         <= '0;
-      cw_q          <= '0;
+      fill_q        <= 1'b0;
+      fill_idx_q    <= '0;
+      fill_row_q    <= '0;
       next_unused_q <= RowCntW'(1);
       root_valid_q  <= 1'b0;
       root_word_q   <= '0;
@@ -564,20 +704,17 @@ module omu_pe #(
       cnt_expands_q <= '0;
       cnt_refused_q <= '0;
       cnt_busy_q    <= '0;
+      cnt_rd_q      <= '0;
+      cnt_wr_q      <= '0;
     end else if (clr_i) begin
-      state_q       <= StIdle;
-      op_q          <= '0;
-      key_q         <= '0;
-      delta_q       <= '0;
-      cmin_q        <= '0;
-      cmax_q        <= '0;
-      thres_q       <= '0;
-      depth_q       <= DepthRoot;
-      dterm_q       <= DepthRoot;
+      state_q       <= StWalk;
+      lvl_q         <= '0;
+      tidx_q        <= '0;
       expand_q      <= 1'b0;
       tlo_q         <= '0;
-      par_q         <= '0;
-      cw_q          <= '0;
+      fill_q        <= 1'b0;
+      fill_idx_q    <= '0;
+      fill_row_q    <= '0;
       next_unused_q <= RowCntW'(1);
       root_valid_q  <= 1'b0;
       root_word_q   <= '0;
@@ -589,20 +726,17 @@ module omu_pe #(
       cnt_expands_q <= '0;
       cnt_refused_q <= '0;
       cnt_busy_q    <= '0;
+      cnt_rd_q      <= '0;
+      cnt_wr_q      <= '0;
     end else begin
       state_q       <= state_d;
-      op_q          <= op_d;
-      key_q         <= key_d;
-      delta_q       <= delta_d;
-      cmin_q        <= cmin_d;
-      cmax_q        <= cmax_d;
-      thres_q       <= thres_d;
-      depth_q       <= depth_d;
-      dterm_q       <= dterm_d;
+      lvl_q         <= lvl_d;
+      tidx_q        <= tidx_d;
       expand_q      <= expand_d;
       tlo_q         <= tlo_d;
-      par_q         <= par_d;
-      cw_q          <= cw_d;
+      fill_q        <= fill_d;
+      fill_idx_q    <= fill_idx_d;
+      fill_row_q    <= fill_row_d;
       next_unused_q <= next_unused_d;
       root_valid_q  <= root_valid_d;
       root_word_q   <= root_word_d;
@@ -613,17 +747,43 @@ module omu_pe #(
       if (inc_prune)   cnt_prunes_q  <= cnt_prunes_q + CntW'(1);
       if (inc_expand)  cnt_expands_q <= cnt_expands_q + CntW'(1);
       if (inc_refused) cnt_refused_q <= cnt_refused_q + CntW'(1);
-      if (state_q != StIdle) cnt_busy_q <= cnt_busy_q + CntW'(1);
+      if (busy)        cnt_busy_q    <= cnt_busy_q + CntW'(1);
+      if (bank_req != '0) begin
+        cnt_rd_q <= cnt_rd_q + CntW'(popcount8(bank_req & ~bank_we));
+        cnt_wr_q <= cnt_wr_q + CntW'(popcount8(bank_we));
+      end
     end
   end
 
-  // Path registers: no reset needed (every entry is written before it is read in a walk).
+  // Slot valid and dirty bits (reset); row numbers and words (no reset: read only when valid).
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      slot_v_q <= '0;
+      for (int unsigned l = 0; l < Levels; l++) slot_d_q[l] <= '0;
+    end else if (clr_i || slot_clear) begin
+      slot_v_q <= '0;
+      for (int unsigned l = 0; l < Levels; l++) slot_d_q[l] <= '0;
+    end else begin
+      if (p1_we) begin
+        slot_v_q[p1_idx] <= p1_v;
+        slot_d_q[p1_idx] <= p1_dirty;
+      end
+      if (p2_we) begin
+        slot_v_q[p2_idx] <= p2_v;
+        slot_d_q[p2_idx] <= p2_dirty;
+      end
+    end
+  end
+
   always_ff @(posedge clk_i) begin
-    if (path_we_row)   prow_q[path_row_idx]     <= path_row_val;
-    if (path_we_word)  pword_q[path_word_idx]   <= path_word_val;
-    if (path_we_word2) pword_q[path_word2_idx]  <= path_word2_val;
-    if (path_we_vals)  pvals_q[path_vals_idx]   <= path_vals_val;
-    if (path_we_fresh) pfresh_q[path_fresh_idx] <= path_fresh_val;
+    if (p1_wdat) begin
+      slot_row_q[p1_idx] <= p1_row;
+      slot_w_q[p1_idx]   <= p1_words;
+    end
+    if (p2_wdat) begin
+      slot_row_q[p2_idx] <= p2_row;
+      slot_w_q[p2_idx]   <= p2_words;
+    end
   end
 
   // ---------------------------------------------------------------------------------------
@@ -668,19 +828,19 @@ module omu_pe #(
     if (state_q == StAlloc) begin
       event_o.valid = 1'b1;
       event_o.kind  = expand_q ? omu_pkg::EvExpand : omu_pkg::EvCreate;
-      event_o.depth = depth_q;
-      event_o.row   = 32'(path_row_val);
+      event_o.depth = 5'(lvl_q) + 5'd1;
+      event_o.row   = 32'(alloc_row);
       event_o.value = expand_q ? tlo_q : '0;
     end else if (inc_prune) begin
       event_o.valid = 1'b1;
       event_o.kind  = omu_pkg::EvPrune;
-      event_o.depth = depth_q;
+      event_o.depth = 5'(lvl_q) + 5'd1;
       event_o.row   = 32'(stk_push_data);
-      event_o.value = up_new.lo;
+      event_o.value = up_new[LW-1:0];
     end else if (inc_refused) begin
       event_o.valid = 1'b1;
       event_o.kind  = omu_pkg::EvRefuse;
-      event_o.depth = depth_q;
+      event_o.depth = 5'(t_idx) + 5'd1;
       event_o.row   = 32'(need_rows);
     end
   end
@@ -688,20 +848,42 @@ module omu_pe #(
   // ---------------------------------------------------------------------------------------
   // Assertions
   // ---------------------------------------------------------------------------------------
+`ifndef SYNTHESIS
+  // Checks of the cache, evaluated in simulation only.
+  logic fill_ptr_ok, p1_row_unique, fill_slot_clean;
+  always_comb begin
+    fill_slot_clean = !slot_v_q[fill_idx_q] || slot_d_q[fill_idx_q] == '0;
+    fill_ptr_ok = 1'b1;
+    for (int unsigned b = 0; b < NB; b++) begin
+      if (bank_rdata[b][63:32] >= 32'(Rows)) fill_ptr_ok = 1'b0;
+    end
+    p1_row_unique = 1'b1;
+    for (int unsigned l = 1; l < Levels; l++) begin
+      if (4'(l) != p1_idx && slot_v_q[l] && slot_row_q[l] == p1_row) p1_row_unique = 1'b0;
+    end
+  end
+  `OMU_ASSERT(FillPtrInRange_A, fill_q |-> fill_ptr_ok)
+  `OMU_ASSERT(SlotRowUnique_A, p1_wdat && p1_v && !slot_clear |-> p1_row_unique)
+  // A row is read into a slot only when the slot's previous row has been written back.
+  `OMU_ASSERT(FillIntoCleanSlot_A, fill_q |-> fill_slot_clean)
+`endif
   `OMU_ASSERT_INIT(RowsRange_A, Rows >= 2 && Rows <= (1 << 30))
   `OMU_ASSERT(ReqStable_A, req_valid_i && !req_ready_o && !clr_i |=>
                            req_valid_i && $stable(req_i))
   `OMU_ASSERT(RspStable_A, rsp_valid_o && !rsp_ready_i && !clr_i |=>
                            rsp_valid_o && $stable(rsp_o))
-  `OMU_ASSERT(DescendPtrInRange_A,
-              state_q == StDown && w_exists && depth_q != DepthLeaf && w_cur.tags != '0 |->
-              w_cur.ptr != '0 && w_cur.ptr < 32'(Rows))
-  `OMU_ASSERT(LeafHasNoChildren_A,
-              state_q == StDown && w_exists && depth_q == DepthLeaf |-> w_cur.tags == '0)
+  // The walk ends exactly once: at a terminal node or at the first row not cached.
+  `OMU_ASSERT(WalkEndsOnce_A, walk_on |-> $onehot({wterm, wmiss}))
+  `OMU_ASSERT(DescendPtrInRange_A, walk_on && wmiss != '0 |-> m_ptr != '0 && 32'(m_ptr) < 32'(Rows))
+  `OMU_ASSERT(LeafHasNoChildren_A, walk_on && wreach[LeafIdx] && wex[LeafIdx] |-> !leaf_tags)
+  // Only an update or a query reads a row into the cache, and it finishes in StWalk.
+  `OMU_ASSERT(FillOnlyInWalk_A, fill_q |-> walk_on)
+  `OMU_ASSERT(PopOnlyValid_A, q_pop |-> q_valid)
   `OMU_ASSERT(NextUnusedInRange_A, next_unused_q >= RowCntW'(1) && next_unused_q <= RowCntW'(Rows))
   `OMU_ASSERT(AllocHasRow_A, state_q == StAlloc |-> !stk_empty || next_unused_q < RowCntW'(Rows))
   `OMU_ASSERT(NoStackOverflow_A, stk_push |-> !stk_full)
-  `OMU_ASSERT(DepthInRange_A, depth_q >= DepthRoot && depth_q <= DepthLeaf)
+  `OMU_ASSERT(UpLevelInRange_A, state_q == StUp |-> lvl_q < LeafIdx)
+  `OMU_ASSERT(UpHasChildren_A, state_q == StUp |-> slot_v_q[lvl_q + 4'd1])
   // The three event sources are exclusive (one state each), so no event is lost.
   `OMU_ASSERT(OneEventPerCycle_A, $onehot0({state_q == StAlloc, inc_prune, inc_refused}))
 

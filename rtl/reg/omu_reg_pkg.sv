@@ -98,6 +98,14 @@ package omu_reg_pkg;
   localparam logic [AddrW-1:0] PeRowsHwmOffset          = 12'h5e0;  // PE_ROWS_HWM, ro (element 0)
   localparam int unsigned      PeRowsHwmCount           = 8;
   localparam int unsigned      PeRowsHwmStride          = 4;  // bytes between elements
+  localparam logic [AddrW-1:0] PeRdWordsLoOffset        = 12'h600;  // PE_RD_WORDS_LO, ro (element 0)
+  localparam logic [AddrW-1:0] PeRdWordsHiOffset        = 12'h604;  // PE_RD_WORDS_HI, ro (element 0)
+  localparam int unsigned      PeRdWordsCount           = 8;
+  localparam int unsigned      PeRdWordsStride          = 8;  // bytes between elements
+  localparam logic [AddrW-1:0] PeWrWordsLoOffset        = 12'h640;  // PE_WR_WORDS_LO, ro (element 0)
+  localparam logic [AddrW-1:0] PeWrWordsHiOffset        = 12'h644;  // PE_WR_WORDS_HI, ro (element 0)
+  localparam int unsigned      PeWrWordsCount           = 8;
+  localparam int unsigned      PeWrWordsStride          = 8;  // bytes between elements
 
   // -------------------------------------------------------------------------------------------
   // Reset values of rw and w1c fields; values of constant fields
@@ -386,32 +394,44 @@ package omu_reg_pkg;
   localparam int unsigned PeRowsHwmHw2regW = 32;  // $bits(pe_rows_hwm_hw2reg_t)
 
   typedef struct packed {
-    params_hw2reg_t          params;            // [4631:4624]
-    rows_hw2reg_t            rows;              // [4623:4592]
-    queues_hw2reg_t          queues;            // [4591:4560]
-    root_hw2reg_t            root;              // [4559:4535]
-    status_hw2reg_t          status;            // [4534:4512]
-    err_hw2reg_t             err;               // [4511:4508]
-    point_z_hw2reg_t         point_z;           // [4507:4507]
-    vox_z_hw2reg_t           vox_z;             // [4506:4506]
-    query_z_hw2reg_t         query_z;           // [4505:4505]
-    query_result_hw2reg_t    query_result;      // [4504:4481]
-    rb_row_hw2reg_t          rb_row;            // [4480:4480]
-    rb_data_hw2reg_t         rb_data;           // [4479:4416]
-    cycles_hw2reg_t          cycles;            // [4415:4352]
-    points_accepted_hw2reg_t points_accepted;   // [4351:4288]
-    points_rejected_hw2reg_t points_rejected;   // [4287:4224]
-    rays_hw2reg_t            rays;              // [4223:4160]
-    voxel_updates_hw2reg_t   voxel_updates;     // [4159:4096]
-    logic [511:0]            pe_updates;        // [4095:3584]: 8 x pe_updates_hw2reg_t, element i at [i*PeUpdatesHw2regW +: PeUpdatesHw2regW]
-    logic [511:0]            pe_noops;          // [3583:3072]: 8 x pe_noops_hw2reg_t, element i at [i*PeNoopsHw2regW +: PeNoopsHw2regW]
-    logic [511:0]            pe_prunes;         // [3071:2560]: 8 x pe_prunes_hw2reg_t, element i at [i*PePrunesHw2regW +: PePrunesHw2regW]
-    logic [511:0]            pe_expands;        // [2559:2048]: 8 x pe_expands_hw2reg_t, element i at [i*PeExpandsHw2regW +: PeExpandsHw2regW]
-    logic [511:0]            pe_refused;        // [2047:1536]: 8 x pe_refused_hw2reg_t, element i at [i*PeRefusedHw2regW +: PeRefusedHw2regW]
-    logic [511:0]            pe_busy;           // [1535:1024]: 8 x pe_busy_hw2reg_t, element i at [i*PeBusyHw2regW +: PeBusyHw2regW]
-    logic [511:0]            pe_stall;          // [1023:512]: 8 x pe_stall_hw2reg_t, element i at [i*PeStallHw2regW +: PeStallHw2regW]
-    logic [255:0]            pe_rows_used;      // [511:256]: 8 x pe_rows_used_hw2reg_t, element i at [i*PeRowsUsedHw2regW +: PeRowsUsedHw2regW]
-    logic [255:0]            pe_rows_hwm;       // [255:0]: 8 x pe_rows_hwm_hw2reg_t, element i at [i*PeRowsHwmHw2regW +: PeRowsHwmHw2regW]
-  } hw2reg_t;  // 4632 bits
+    logic [63:0]  value;                 // PE_RD_WORDS[63:0]
+  } pe_rd_words_hw2reg_t;
+  localparam int unsigned PeRdWordsHw2regW = 64;  // $bits(pe_rd_words_hw2reg_t)
+
+  typedef struct packed {
+    logic [63:0]  value;                 // PE_WR_WORDS[63:0]
+  } pe_wr_words_hw2reg_t;
+  localparam int unsigned PeWrWordsHw2regW = 64;  // $bits(pe_wr_words_hw2reg_t)
+
+  typedef struct packed {
+    params_hw2reg_t          params;            // [5655:5648]
+    rows_hw2reg_t            rows;              // [5647:5616]
+    queues_hw2reg_t          queues;            // [5615:5584]
+    root_hw2reg_t            root;              // [5583:5559]
+    status_hw2reg_t          status;            // [5558:5536]
+    err_hw2reg_t             err;               // [5535:5532]
+    point_z_hw2reg_t         point_z;           // [5531:5531]
+    vox_z_hw2reg_t           vox_z;             // [5530:5530]
+    query_z_hw2reg_t         query_z;           // [5529:5529]
+    query_result_hw2reg_t    query_result;      // [5528:5505]
+    rb_row_hw2reg_t          rb_row;            // [5504:5504]
+    rb_data_hw2reg_t         rb_data;           // [5503:5440]
+    cycles_hw2reg_t          cycles;            // [5439:5376]
+    points_accepted_hw2reg_t points_accepted;   // [5375:5312]
+    points_rejected_hw2reg_t points_rejected;   // [5311:5248]
+    rays_hw2reg_t            rays;              // [5247:5184]
+    voxel_updates_hw2reg_t   voxel_updates;     // [5183:5120]
+    logic [511:0]            pe_updates;        // [5119:4608]: 8 x pe_updates_hw2reg_t, element i at [i*PeUpdatesHw2regW +: PeUpdatesHw2regW]
+    logic [511:0]            pe_noops;          // [4607:4096]: 8 x pe_noops_hw2reg_t, element i at [i*PeNoopsHw2regW +: PeNoopsHw2regW]
+    logic [511:0]            pe_prunes;         // [4095:3584]: 8 x pe_prunes_hw2reg_t, element i at [i*PePrunesHw2regW +: PePrunesHw2regW]
+    logic [511:0]            pe_expands;        // [3583:3072]: 8 x pe_expands_hw2reg_t, element i at [i*PeExpandsHw2regW +: PeExpandsHw2regW]
+    logic [511:0]            pe_refused;        // [3071:2560]: 8 x pe_refused_hw2reg_t, element i at [i*PeRefusedHw2regW +: PeRefusedHw2regW]
+    logic [511:0]            pe_busy;           // [2559:2048]: 8 x pe_busy_hw2reg_t, element i at [i*PeBusyHw2regW +: PeBusyHw2regW]
+    logic [511:0]            pe_stall;          // [2047:1536]: 8 x pe_stall_hw2reg_t, element i at [i*PeStallHw2regW +: PeStallHw2regW]
+    logic [255:0]            pe_rows_used;      // [1535:1280]: 8 x pe_rows_used_hw2reg_t, element i at [i*PeRowsUsedHw2regW +: PeRowsUsedHw2regW]
+    logic [255:0]            pe_rows_hwm;       // [1279:1024]: 8 x pe_rows_hwm_hw2reg_t, element i at [i*PeRowsHwmHw2regW +: PeRowsHwmHw2regW]
+    logic [511:0]            pe_rd_words;       // [1023:512]: 8 x pe_rd_words_hw2reg_t, element i at [i*PeRdWordsHw2regW +: PeRdWordsHw2regW]
+    logic [511:0]            pe_wr_words;       // [511:0]: 8 x pe_wr_words_hw2reg_t, element i at [i*PeWrWordsHw2regW +: PeWrWordsHw2regW]
+  } hw2reg_t;  // 5656 bits
 
 endpackage : omu_reg_pkg

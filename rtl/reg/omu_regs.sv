@@ -25,7 +25,7 @@
 //   - SLVERR (rdata 0, nothing changed) for unmapped or unaligned addresses, writes to
 //     registers without writable fields, and push writes with wstrb != 4'hF. Each SLVERR
 //     sets ERR.axi_error. Reads of write-only fields (wo_pulse, push) return 0 with OKAY.
-//   - 64-bit registers (RB_DATA, CYCLES, POINTS_ACCEPTED, POINTS_REJECTED, RAYS, VOXEL_UPDATES, PE_UPDATES, PE_NOOPS, PE_PRUNES, PE_EXPANDS, PE_REFUSED, PE_BUSY, PE_STALL): reading the _LO word captures the _HI word;
+//   - 64-bit registers (RB_DATA, CYCLES, POINTS_ACCEPTED, POINTS_REJECTED, RAYS, VOXEL_UPDATES, PE_UPDATES, PE_NOOPS, PE_PRUNES, PE_EXPANDS, PE_REFUSED, PE_BUSY, PE_STALL, PE_RD_WORDS, PE_WR_WORDS): reading the _LO word captures the _HI word;
 //     a read of that _HI word right after returns the captured value, so LO-then-HI reads
 //     are atomic. A _HI read without the preceding _LO read returns the live value.
 `include "omu_assert.svh"
@@ -341,6 +341,26 @@ module omu_regs (
     for (int unsigned i = 0; i < omu_reg_pkg::PeRowsHwmCount; i++) begin
       pe_rows_hwm_e = hw2reg_i.pe_rows_hwm[i*omu_reg_pkg::PeRowsHwmHw2regW +: omu_reg_pkg::PeRowsHwmHw2regW];
       pe_rows_hwm_rval[i*32 +: 32] = pe_rows_hwm_e.rows;
+    end
+  end
+  logic [511:0] pe_rd_words_rval;  // element i at [i*64 +: 64]
+  omu_reg_pkg::pe_rd_words_hw2reg_t pe_rd_words_e;
+  always_comb begin : p_pe_rd_words_rval
+    pe_rd_words_e = '0;
+    pe_rd_words_rval = '0;
+    for (int unsigned i = 0; i < omu_reg_pkg::PeRdWordsCount; i++) begin
+      pe_rd_words_e = hw2reg_i.pe_rd_words[i*omu_reg_pkg::PeRdWordsHw2regW +: omu_reg_pkg::PeRdWordsHw2regW];
+      pe_rd_words_rval[i*64 +: 64] = pe_rd_words_e.value;
+    end
+  end
+  logic [511:0] pe_wr_words_rval;  // element i at [i*64 +: 64]
+  omu_reg_pkg::pe_wr_words_hw2reg_t pe_wr_words_e;
+  always_comb begin : p_pe_wr_words_rval
+    pe_wr_words_e = '0;
+    pe_wr_words_rval = '0;
+    for (int unsigned i = 0; i < omu_reg_pkg::PeWrWordsCount; i++) begin
+      pe_wr_words_e = hw2reg_i.pe_wr_words[i*omu_reg_pkg::PeWrWordsHw2regW +: omu_reg_pkg::PeWrWordsHw2regW];
+      pe_wr_words_rval[i*64 +: 64] = pe_wr_words_e.value;
     end
   end
 
@@ -881,6 +901,118 @@ module omu_regs (
         reg_rdata = pe_rows_hwm_rval[192 +: 32];
       omu_reg_pkg::PeRowsHwmOffset + 12'(7 * omu_reg_pkg::PeRowsHwmStride):  // PE_ROWS_HWM[7]
         reg_rdata = pe_rows_hwm_rval[224 +: 32];
+      omu_reg_pkg::PeRdWordsLoOffset + 12'(0 * omu_reg_pkg::PeRdWordsStride): begin  // PE_RD_WORDS_LO[0]
+        reg_rdata = pe_rd_words_rval[0 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_rd_words_rval[32 +: 32];
+      end
+      omu_reg_pkg::PeRdWordsLoOffset + 12'(1 * omu_reg_pkg::PeRdWordsStride): begin  // PE_RD_WORDS_LO[1]
+        reg_rdata = pe_rd_words_rval[64 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_rd_words_rval[96 +: 32];
+      end
+      omu_reg_pkg::PeRdWordsLoOffset + 12'(2 * omu_reg_pkg::PeRdWordsStride): begin  // PE_RD_WORDS_LO[2]
+        reg_rdata = pe_rd_words_rval[128 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_rd_words_rval[160 +: 32];
+      end
+      omu_reg_pkg::PeRdWordsLoOffset + 12'(3 * omu_reg_pkg::PeRdWordsStride): begin  // PE_RD_WORDS_LO[3]
+        reg_rdata = pe_rd_words_rval[192 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_rd_words_rval[224 +: 32];
+      end
+      omu_reg_pkg::PeRdWordsLoOffset + 12'(4 * omu_reg_pkg::PeRdWordsStride): begin  // PE_RD_WORDS_LO[4]
+        reg_rdata = pe_rd_words_rval[256 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_rd_words_rval[288 +: 32];
+      end
+      omu_reg_pkg::PeRdWordsLoOffset + 12'(5 * omu_reg_pkg::PeRdWordsStride): begin  // PE_RD_WORDS_LO[5]
+        reg_rdata = pe_rd_words_rval[320 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_rd_words_rval[352 +: 32];
+      end
+      omu_reg_pkg::PeRdWordsLoOffset + 12'(6 * omu_reg_pkg::PeRdWordsStride): begin  // PE_RD_WORDS_LO[6]
+        reg_rdata = pe_rd_words_rval[384 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_rd_words_rval[416 +: 32];
+      end
+      omu_reg_pkg::PeRdWordsLoOffset + 12'(7 * omu_reg_pkg::PeRdWordsStride): begin  // PE_RD_WORDS_LO[7]
+        reg_rdata = pe_rd_words_rval[448 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_rd_words_rval[480 +: 32];
+      end
+      omu_reg_pkg::PeRdWordsHiOffset + 12'(0 * omu_reg_pkg::PeRdWordsStride):  // PE_RD_WORDS_HI[0]
+        reg_rdata = snap_hit ? snap_q : pe_rd_words_rval[32 +: 32];
+      omu_reg_pkg::PeRdWordsHiOffset + 12'(1 * omu_reg_pkg::PeRdWordsStride):  // PE_RD_WORDS_HI[1]
+        reg_rdata = snap_hit ? snap_q : pe_rd_words_rval[96 +: 32];
+      omu_reg_pkg::PeRdWordsHiOffset + 12'(2 * omu_reg_pkg::PeRdWordsStride):  // PE_RD_WORDS_HI[2]
+        reg_rdata = snap_hit ? snap_q : pe_rd_words_rval[160 +: 32];
+      omu_reg_pkg::PeRdWordsHiOffset + 12'(3 * omu_reg_pkg::PeRdWordsStride):  // PE_RD_WORDS_HI[3]
+        reg_rdata = snap_hit ? snap_q : pe_rd_words_rval[224 +: 32];
+      omu_reg_pkg::PeRdWordsHiOffset + 12'(4 * omu_reg_pkg::PeRdWordsStride):  // PE_RD_WORDS_HI[4]
+        reg_rdata = snap_hit ? snap_q : pe_rd_words_rval[288 +: 32];
+      omu_reg_pkg::PeRdWordsHiOffset + 12'(5 * omu_reg_pkg::PeRdWordsStride):  // PE_RD_WORDS_HI[5]
+        reg_rdata = snap_hit ? snap_q : pe_rd_words_rval[352 +: 32];
+      omu_reg_pkg::PeRdWordsHiOffset + 12'(6 * omu_reg_pkg::PeRdWordsStride):  // PE_RD_WORDS_HI[6]
+        reg_rdata = snap_hit ? snap_q : pe_rd_words_rval[416 +: 32];
+      omu_reg_pkg::PeRdWordsHiOffset + 12'(7 * omu_reg_pkg::PeRdWordsStride):  // PE_RD_WORDS_HI[7]
+        reg_rdata = snap_hit ? snap_q : pe_rd_words_rval[480 +: 32];
+      omu_reg_pkg::PeWrWordsLoOffset + 12'(0 * omu_reg_pkg::PeWrWordsStride): begin  // PE_WR_WORDS_LO[0]
+        reg_rdata = pe_wr_words_rval[0 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_wr_words_rval[32 +: 32];
+      end
+      omu_reg_pkg::PeWrWordsLoOffset + 12'(1 * omu_reg_pkg::PeWrWordsStride): begin  // PE_WR_WORDS_LO[1]
+        reg_rdata = pe_wr_words_rval[64 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_wr_words_rval[96 +: 32];
+      end
+      omu_reg_pkg::PeWrWordsLoOffset + 12'(2 * omu_reg_pkg::PeWrWordsStride): begin  // PE_WR_WORDS_LO[2]
+        reg_rdata = pe_wr_words_rval[128 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_wr_words_rval[160 +: 32];
+      end
+      omu_reg_pkg::PeWrWordsLoOffset + 12'(3 * omu_reg_pkg::PeWrWordsStride): begin  // PE_WR_WORDS_LO[3]
+        reg_rdata = pe_wr_words_rval[192 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_wr_words_rval[224 +: 32];
+      end
+      omu_reg_pkg::PeWrWordsLoOffset + 12'(4 * omu_reg_pkg::PeWrWordsStride): begin  // PE_WR_WORDS_LO[4]
+        reg_rdata = pe_wr_words_rval[256 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_wr_words_rval[288 +: 32];
+      end
+      omu_reg_pkg::PeWrWordsLoOffset + 12'(5 * omu_reg_pkg::PeWrWordsStride): begin  // PE_WR_WORDS_LO[5]
+        reg_rdata = pe_wr_words_rval[320 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_wr_words_rval[352 +: 32];
+      end
+      omu_reg_pkg::PeWrWordsLoOffset + 12'(6 * omu_reg_pkg::PeWrWordsStride): begin  // PE_WR_WORDS_LO[6]
+        reg_rdata = pe_wr_words_rval[384 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_wr_words_rval[416 +: 32];
+      end
+      omu_reg_pkg::PeWrWordsLoOffset + 12'(7 * omu_reg_pkg::PeWrWordsStride): begin  // PE_WR_WORDS_LO[7]
+        reg_rdata = pe_wr_words_rval[448 +: 32];
+        snap_take = 1'b1;
+        snap_val  = pe_wr_words_rval[480 +: 32];
+      end
+      omu_reg_pkg::PeWrWordsHiOffset + 12'(0 * omu_reg_pkg::PeWrWordsStride):  // PE_WR_WORDS_HI[0]
+        reg_rdata = snap_hit ? snap_q : pe_wr_words_rval[32 +: 32];
+      omu_reg_pkg::PeWrWordsHiOffset + 12'(1 * omu_reg_pkg::PeWrWordsStride):  // PE_WR_WORDS_HI[1]
+        reg_rdata = snap_hit ? snap_q : pe_wr_words_rval[96 +: 32];
+      omu_reg_pkg::PeWrWordsHiOffset + 12'(2 * omu_reg_pkg::PeWrWordsStride):  // PE_WR_WORDS_HI[2]
+        reg_rdata = snap_hit ? snap_q : pe_wr_words_rval[160 +: 32];
+      omu_reg_pkg::PeWrWordsHiOffset + 12'(3 * omu_reg_pkg::PeWrWordsStride):  // PE_WR_WORDS_HI[3]
+        reg_rdata = snap_hit ? snap_q : pe_wr_words_rval[224 +: 32];
+      omu_reg_pkg::PeWrWordsHiOffset + 12'(4 * omu_reg_pkg::PeWrWordsStride):  // PE_WR_WORDS_HI[4]
+        reg_rdata = snap_hit ? snap_q : pe_wr_words_rval[288 +: 32];
+      omu_reg_pkg::PeWrWordsHiOffset + 12'(5 * omu_reg_pkg::PeWrWordsStride):  // PE_WR_WORDS_HI[5]
+        reg_rdata = snap_hit ? snap_q : pe_wr_words_rval[352 +: 32];
+      omu_reg_pkg::PeWrWordsHiOffset + 12'(6 * omu_reg_pkg::PeWrWordsStride):  // PE_WR_WORDS_HI[6]
+        reg_rdata = snap_hit ? snap_q : pe_wr_words_rval[416 +: 32];
+      omu_reg_pkg::PeWrWordsHiOffset + 12'(7 * omu_reg_pkg::PeWrWordsStride):  // PE_WR_WORDS_HI[7]
+        reg_rdata = snap_hit ? snap_q : pe_wr_words_rval[480 +: 32];
       default: rd_hit = 1'b0;  // unmapped or unaligned: SLVERR
     endcase
   end

@@ -134,7 +134,8 @@ class CoreDriver {
       };
       if (m.root_valid()) check(0, 0);
       for (uint32_t row = 1; row < m.next_unused(); ++row)
-        for (unsigned b = 0; b < kNumBanks; ++b) check(row, b);
+        if (m.row_live(row))
+          for (unsigned b = 0; b < kNumBanks; ++b) check(row, b);
       EXPECT_EQ(bad, 0u);
     }
     EXPECT_EQ(bool(dut_->root_valid_o), model_.root_valid());

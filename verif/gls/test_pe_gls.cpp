@@ -122,7 +122,7 @@ void run_stimulus(omu::Dut<M>& dut, uint64_t seed, const std::vector<VoxelUpdate
       const unsigned bank = static_cast<unsigned>(dice.below(omu::kNumBanks));
       const uint64_t w = pe.read_word(row, bank);
       ++r->reads;
-      if (row >= 1 && row < pe.model().next_unused()) {
+      if (pe.model().row_live(row)) {
         EXPECT_EQ(w, pe.model().word(row, bank)) << "row " << row << " bank " << bank << "; " << replay;
         ++r->reads_checked;
       }

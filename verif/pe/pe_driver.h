@@ -148,7 +148,8 @@ class PeDriver {
     while (!dut_->idle_o) cycle();
   }
 
-  // Compare the allocator, status, counters and every written node word with the model.
+  // Compare the allocator, status, counters and every live node word with the model (rows on
+  // the free stack hold no nodes; the RTL drops them from its cache unwritten).
   // Returns the number of words compared.
   uint64_t expect_memory_equal() {
     drain();
@@ -177,7 +178,8 @@ class PeDriver {
       EXPECT_EQ(dut_->root_word_o, model_.root_word());
     }
     for (uint32_t row = 1; row < hwm; ++row)
-      for (unsigned b = 0; b < kNumBanks; ++b) check(row, b);
+      if (model_.row_live(row))
+        for (unsigned b = 0; b < kNumBanks; ++b) check(row, b);
     EXPECT_EQ(bad, 0u) << bad << " of " << compared << " words differ";
     return compared;
   }

@@ -173,7 +173,10 @@ TEST_F(PeTest, ClearEmptiesTheMap) {
 // was accepted violates the valid/ready rule and must be caught by ReqStable_A.
 TEST_F(PeTest, HandshakeViolationIsCaught) {
   Pe pe(dut, kRows);
-  pe.send(omu::tb::kOpUpdate, true, base_key());  // PE busy for ~20 cycles now
+  // A new path (about 30 cycles) in progress and a second update waiting: the PE's 2-entry
+  // request queue is full, so the next request waits.
+  pe.send(omu::tb::kOpUpdate, true, base_key());
+  pe.send(omu::tb::kOpUpdate, true, base_key());
   dut->req_valid_i = 1;
   dut->req_i = 0x123;
   dut.tick();

@@ -207,7 +207,8 @@ MemoryCheck check_memory(Driver& drv, const AccelModel& model) {
     };
     if (pm.root_valid()) check(0, 0);
     for (uint32_t row = 1; row < pm.next_unused(); ++row)
-      for (unsigned b = 0; b < kNumBanks; ++b) check(row, b);
+      if (pm.row_live(row))  // free rows hold no nodes (the PE drops them from its cache unwritten)
+        for (unsigned b = 0; b < kNumBanks; ++b) check(row, b);
   }
   return r;
 }

@@ -57,18 +57,21 @@ struct Level {
 PeModel::PeModel(unsigned rows) : rows_(rows) {
   if (rows < 2) throw std::invalid_argument("PeModel: rows must be >= 2");
   for (auto& b : mem_) b.assign(rows, 0);
+  free_.assign(rows, 0);
 }
 
 uint32_t PeModel::alloc_row() {
   if (!stack_.empty()) {
     const uint32_t r = stack_.back();
     stack_.pop_back();
+    free_[r] = 0;
     return r;
   }
   return next_unused_++;
 }
 
 void PeModel::clear() {
+  for (const uint32_t r : stack_) free_[r] = 0;
   stack_.clear();
   next_unused_ = 1;
   root_valid_ = false;
@@ -181,6 +184,7 @@ UpdateResult PeModel::update(const Key& k, bool hit, const PeParams& p) {
     }
     if (prune) {
       stack_.push_back(path[j + 1].row);
+      free_[path[j + 1].row] = 1;
       ++cnt_.prunes;
     }
     child_tags = word_tags(nw);

@@ -459,6 +459,28 @@ inline constexpr unsigned kPeRowsHwmRowsShift = 0;
 inline constexpr unsigned kPeRowsHwmRowsWidth = 32;
 inline constexpr uint32_t kPeRowsHwmRowsMask = 0xffffffff;
 
+// PE_RD_WORDS[8] (0x600, ro, 64 bit): Per PE: node words read from the PE's banks (8 per row read; the PE's path cache answers the rest).
+inline constexpr uint32_t kPeRdWordsLo = 0x600;
+inline constexpr uint32_t kPeRdWordsHi = 0x604;
+inline constexpr unsigned kPeRdWordsCount = 8;
+inline constexpr uint32_t kPeRdWordsStride = 8;
+constexpr uint32_t pe_rd_words_lo(unsigned i) { return kPeRdWordsLo + i * kPeRdWordsStride; }
+constexpr uint32_t pe_rd_words_hi(unsigned i) { return kPeRdWordsHi + i * kPeRdWordsStride; }
+inline constexpr unsigned kPeRdWordsValueShift = 0;
+inline constexpr unsigned kPeRdWordsValueWidth = 64;
+inline constexpr uint64_t kPeRdWordsValueMask = 0xffffffffffffffffull;
+
+// PE_WR_WORDS[8] (0x640, ro, 64 bit): Per PE: node words written to the PE's banks (dirty words of rows leaving the path cache, or flushed before a readback).
+inline constexpr uint32_t kPeWrWordsLo = 0x640;
+inline constexpr uint32_t kPeWrWordsHi = 0x644;
+inline constexpr unsigned kPeWrWordsCount = 8;
+inline constexpr uint32_t kPeWrWordsStride = 8;
+constexpr uint32_t pe_wr_words_lo(unsigned i) { return kPeWrWordsLo + i * kPeWrWordsStride; }
+constexpr uint32_t pe_wr_words_hi(unsigned i) { return kPeWrWordsHi + i * kPeWrWordsStride; }
+inline constexpr unsigned kPeWrWordsValueShift = 0;
+inline constexpr unsigned kPeWrWordsValueWidth = 64;
+inline constexpr uint64_t kPeWrWordsValueMask = 0xffffffffffffffffull;
+
 // Field helpers: get(reg, kFooBarMask, kFooBarShift), set(reg, mask, shift, value).
 constexpr uint64_t get(uint64_t reg, uint64_t mask, unsigned shift) { return (reg & mask) >> shift; }
 constexpr uint64_t set(uint64_t reg, uint64_t mask, unsigned shift, uint64_t v) {
@@ -506,7 +528,7 @@ struct RegInfo {
 };
 
 inline constexpr unsigned kReg2hwBits = 495;  // $bits(omu_reg_pkg::reg2hw_t)
-inline constexpr unsigned kHw2regBits = 4632;  // $bits(omu_reg_pkg::hw2reg_t)
+inline constexpr unsigned kHw2regBits = 5656;  // $bits(omu_reg_pkg::hw2reg_t)
 
 inline constexpr FieldInfo kIdFields[] = {
     {"id", 0, 32, Access::kConst, 0x4f4d5531, -1, -1, -1, false},
@@ -517,21 +539,21 @@ inline constexpr FieldInfo kVersionFields[] = {
     {"major", 16, 8, Access::kConst, 0x0, -1, -1, -1, false},
 };
 inline constexpr FieldInfo kParamsFields[] = {
-    {"num_pes", 0, 8, Access::kRo, 0x0, -1, 4624, -1, false},
+    {"num_pes", 0, 8, Access::kRo, 0x0, -1, 5648, -1, false},
     {"tree_depth", 8, 8, Access::kConst, 0x10, -1, -1, -1, false},
     {"logodds_frac", 16, 8, Access::kConst, 0xc, -1, -1, -1, false},
 };
 inline constexpr FieldInfo kRowsFields[] = {
-    {"rows_per_bank", 0, 32, Access::kRo, 0x0, -1, 4592, -1, false},
+    {"rows_per_bank", 0, 32, Access::kRo, 0x0, -1, 5616, -1, false},
 };
 inline constexpr FieldInfo kQueuesFields[] = {
-    {"cmd_fifo_depth", 0, 16, Access::kRo, 0x0, -1, 4560, -1, false},
-    {"pe_queue_depth", 16, 16, Access::kRo, 0x0, -1, 4576, -1, false},
+    {"cmd_fifo_depth", 0, 16, Access::kRo, 0x0, -1, 5584, -1, false},
+    {"pe_queue_depth", 16, 16, Access::kRo, 0x0, -1, 5600, -1, false},
 };
 inline constexpr FieldInfo kRootFields[] = {
-    {"pe_root_valid", 0, 8, Access::kRo, 0x0, -1, 4535, -1, false},
-    {"root_valid", 8, 1, Access::kRo, 0x0, -1, 4543, -1, false},
-    {"root_lo", 16, 16, Access::kRo, 0x0, -1, 4544, -1, false},
+    {"pe_root_valid", 0, 8, Access::kRo, 0x0, -1, 5559, -1, false},
+    {"root_valid", 8, 1, Access::kRo, 0x0, -1, 5567, -1, false},
+    {"root_lo", 16, 16, Access::kRo, 0x0, -1, 5568, -1, false},
 };
 inline constexpr FieldInfo kCtrlFields[] = {
     {"soft_reset", 0, 1, Access::kWoPulse, 0x0, 491, -1, -1, false},
@@ -540,21 +562,21 @@ inline constexpr FieldInfo kCtrlFields[] = {
     {"clear_map", 3, 1, Access::kWoPulse, 0x0, 494, -1, -1, false},
 };
 inline constexpr FieldInfo kStatusFields[] = {
-    {"busy", 0, 1, Access::kRo, 0x0, -1, 4512, -1, false},
-    {"idle", 1, 1, Access::kRo, 0x0, -1, 4513, -1, false},
-    {"scan_open", 2, 1, Access::kRo, 0x0, -1, 4514, -1, false},
-    {"error", 3, 1, Access::kRo, 0x0, -1, 4515, -1, false},
-    {"cmd_fifo_empty", 4, 1, Access::kRo, 0x0, -1, 4516, -1, false},
-    {"cmd_fifo_full", 5, 1, Access::kRo, 0x0, -1, 4517, -1, false},
-    {"rb_done", 8, 1, Access::kRo, 0x0, -1, 4518, -1, false},
-    {"cmd_fifo_level", 16, 16, Access::kRo, 0x0, -1, 4519, -1, false},
+    {"busy", 0, 1, Access::kRo, 0x0, -1, 5536, -1, false},
+    {"idle", 1, 1, Access::kRo, 0x0, -1, 5537, -1, false},
+    {"scan_open", 2, 1, Access::kRo, 0x0, -1, 5538, -1, false},
+    {"error", 3, 1, Access::kRo, 0x0, -1, 5539, -1, false},
+    {"cmd_fifo_empty", 4, 1, Access::kRo, 0x0, -1, 5540, -1, false},
+    {"cmd_fifo_full", 5, 1, Access::kRo, 0x0, -1, 5541, -1, false},
+    {"rb_done", 8, 1, Access::kRo, 0x0, -1, 5542, -1, false},
+    {"cmd_fifo_level", 16, 16, Access::kRo, 0x0, -1, 5543, -1, false},
 };
 inline constexpr FieldInfo kErrFields[] = {
-    {"point_nan", 0, 1, Access::kW1c, 0x0, 485, -1, 4508, false},
-    {"point_range", 1, 1, Access::kW1c, 0x0, 486, -1, 4509, false},
-    {"overflow", 2, 1, Access::kW1c, 0x0, 487, -1, 4510, false},
+    {"point_nan", 0, 1, Access::kW1c, 0x0, 485, -1, 5532, false},
+    {"point_range", 1, 1, Access::kW1c, 0x0, 486, -1, 5533, false},
+    {"overflow", 2, 1, Access::kW1c, 0x0, 487, -1, 5534, false},
     {"axi_error", 3, 1, Access::kW1c, 0x0, 488, -1, -1, true},
-    {"write_while_busy", 4, 1, Access::kW1c, 0x0, 489, -1, 4511, false},
+    {"write_while_busy", 4, 1, Access::kW1c, 0x0, 489, -1, 5535, false},
     {"push_timeout", 5, 1, Access::kW1c, 0x0, 490, -1, -1, true},
 };
 inline constexpr FieldInfo kPushTimeoutFields[] = {
@@ -615,10 +637,10 @@ inline constexpr FieldInfo kQueryZFields[] = {
     {"z", 0, 16, Access::kPush, 0x0, 39, -1, -1, false},
 };
 inline constexpr FieldInfo kQueryResultFields[] = {
-    {"logodds", 0, 16, Access::kRo, 0x0, -1, 4481, -1, false},
-    {"depth", 16, 5, Access::kRo, 0x0, -1, 4497, -1, false},
-    {"status", 24, 2, Access::kRo, 0x0, -1, 4502, -1, false},
-    {"done", 31, 1, Access::kRo, 0x0, -1, 4504, -1, false},
+    {"logodds", 0, 16, Access::kRo, 0x0, -1, 5505, -1, false},
+    {"depth", 16, 5, Access::kRo, 0x0, -1, 5521, -1, false},
+    {"status", 24, 2, Access::kRo, 0x0, -1, 5526, -1, false},
+    {"done", 31, 1, Access::kRo, 0x0, -1, 5528, -1, false},
 };
 inline constexpr FieldInfo kRbSelFields[] = {
     {"pe", 0, 3, Access::kRw, 0x0, 32, -1, -1, false},
@@ -628,51 +650,57 @@ inline constexpr FieldInfo kRbRowFields[] = {
     {"row", 0, 32, Access::kPush, 0x0, 0, -1, -1, false},
 };
 inline constexpr FieldInfo kRbDataFields[] = {
-    {"lo", 0, 16, Access::kRo, 0x0, -1, 4416, -1, false},
-    {"tags", 16, 16, Access::kRo, 0x0, -1, 4432, -1, false},
-    {"ptr", 32, 32, Access::kRo, 0x0, -1, 4448, -1, false},
+    {"lo", 0, 16, Access::kRo, 0x0, -1, 5440, -1, false},
+    {"tags", 16, 16, Access::kRo, 0x0, -1, 5456, -1, false},
+    {"ptr", 32, 32, Access::kRo, 0x0, -1, 5472, -1, false},
 };
 inline constexpr FieldInfo kCyclesFields[] = {
-    {"value", 0, 64, Access::kRo, 0x0, -1, 4352, -1, false},
+    {"value", 0, 64, Access::kRo, 0x0, -1, 5376, -1, false},
 };
 inline constexpr FieldInfo kPointsAcceptedFields[] = {
-    {"value", 0, 64, Access::kRo, 0x0, -1, 4288, -1, false},
+    {"value", 0, 64, Access::kRo, 0x0, -1, 5312, -1, false},
 };
 inline constexpr FieldInfo kPointsRejectedFields[] = {
-    {"value", 0, 64, Access::kRo, 0x0, -1, 4224, -1, false},
+    {"value", 0, 64, Access::kRo, 0x0, -1, 5248, -1, false},
 };
 inline constexpr FieldInfo kRaysFields[] = {
-    {"value", 0, 64, Access::kRo, 0x0, -1, 4160, -1, false},
+    {"value", 0, 64, Access::kRo, 0x0, -1, 5184, -1, false},
 };
 inline constexpr FieldInfo kVoxelUpdatesFields[] = {
-    {"value", 0, 64, Access::kRo, 0x0, -1, 4096, -1, false},
+    {"value", 0, 64, Access::kRo, 0x0, -1, 5120, -1, false},
 };
 inline constexpr FieldInfo kPeUpdatesFields[] = {
-    {"value", 0, 64, Access::kRo, 0x0, -1, 3584, -1, false},
+    {"value", 0, 64, Access::kRo, 0x0, -1, 4608, -1, false},
 };
 inline constexpr FieldInfo kPeNoopsFields[] = {
-    {"value", 0, 64, Access::kRo, 0x0, -1, 3072, -1, false},
+    {"value", 0, 64, Access::kRo, 0x0, -1, 4096, -1, false},
 };
 inline constexpr FieldInfo kPePrunesFields[] = {
-    {"value", 0, 64, Access::kRo, 0x0, -1, 2560, -1, false},
+    {"value", 0, 64, Access::kRo, 0x0, -1, 3584, -1, false},
 };
 inline constexpr FieldInfo kPeExpandsFields[] = {
-    {"value", 0, 64, Access::kRo, 0x0, -1, 2048, -1, false},
+    {"value", 0, 64, Access::kRo, 0x0, -1, 3072, -1, false},
 };
 inline constexpr FieldInfo kPeRefusedFields[] = {
-    {"value", 0, 64, Access::kRo, 0x0, -1, 1536, -1, false},
+    {"value", 0, 64, Access::kRo, 0x0, -1, 2560, -1, false},
 };
 inline constexpr FieldInfo kPeBusyFields[] = {
-    {"value", 0, 64, Access::kRo, 0x0, -1, 1024, -1, false},
+    {"value", 0, 64, Access::kRo, 0x0, -1, 2048, -1, false},
 };
 inline constexpr FieldInfo kPeStallFields[] = {
-    {"value", 0, 64, Access::kRo, 0x0, -1, 512, -1, false},
+    {"value", 0, 64, Access::kRo, 0x0, -1, 1536, -1, false},
 };
 inline constexpr FieldInfo kPeRowsUsedFields[] = {
-    {"rows", 0, 32, Access::kRo, 0x0, -1, 256, -1, false},
+    {"rows", 0, 32, Access::kRo, 0x0, -1, 1280, -1, false},
 };
 inline constexpr FieldInfo kPeRowsHwmFields[] = {
-    {"rows", 0, 32, Access::kRo, 0x0, -1, 0, -1, false},
+    {"rows", 0, 32, Access::kRo, 0x0, -1, 1024, -1, false},
+};
+inline constexpr FieldInfo kPeRdWordsFields[] = {
+    {"value", 0, 64, Access::kRo, 0x0, -1, 512, -1, false},
+};
+inline constexpr FieldInfo kPeWrWordsFields[] = {
+    {"value", 0, 64, Access::kRo, 0x0, -1, 0, -1, false},
 };
 
 inline constexpr RegInfo kRegisters[] = {
@@ -698,14 +726,14 @@ inline constexpr RegInfo kRegisters[] = {
     {"OCC_THRES", 0x070, 32, 1, 4, true, kOccThresFields, 1, -1, 235, -1, 0, nullptr},
     {"POINT_X", 0x100, 32, 1, 4, true, kPointXFields, 1, -1, -1, -1, 0, "POINT_Z"},
     {"POINT_Y", 0x104, 32, 1, 4, true, kPointYFields, 1, -1, -1, -1, 0, "POINT_Z"},
-    {"POINT_Z", 0x108, 32, 1, 4, true, kPointZFields, 1, 234, -1, 4507, 0, nullptr},
+    {"POINT_Z", 0x108, 32, 1, 4, true, kPointZFields, 1, 234, -1, 5531, 0, nullptr},
     {"VOX_XY", 0x110, 32, 1, 4, true, kVoxXyFields, 2, -1, -1, -1, 0, "VOX_Z"},
-    {"VOX_Z", 0x114, 32, 1, 4, true, kVoxZFields, 2, 137, -1, 4506, 0, nullptr},
+    {"VOX_Z", 0x114, 32, 1, 4, true, kVoxZFields, 2, 137, -1, 5530, 0, nullptr},
     {"QUERY_XY", 0x120, 32, 1, 4, true, kQueryXyFields, 2, -1, -1, -1, 0, "QUERY_Z"},
-    {"QUERY_Z", 0x124, 32, 1, 4, true, kQueryZFields, 1, 87, -1, 4505, 0, nullptr},
+    {"QUERY_Z", 0x124, 32, 1, 4, true, kQueryZFields, 1, 87, -1, 5529, 0, nullptr},
     {"QUERY_RESULT", 0x128, 32, 1, 4, false, kQueryResultFields, 4, -1, -1, -1, 0, nullptr},
     {"RB_SEL", 0x130, 32, 1, 4, true, kRbSelFields, 2, -1, -1, -1, 0, "RB_ROW"},
-    {"RB_ROW", 0x134, 32, 1, 4, true, kRbRowFields, 1, 38, -1, 4480, 0, nullptr},
+    {"RB_ROW", 0x134, 32, 1, 4, true, kRbRowFields, 1, 38, -1, 5504, 0, nullptr},
     {"RB_DATA", 0x138, 64, 1, 8, false, kRbDataFields, 3, -1, -1, -1, 0, nullptr},
     {"CYCLES", 0x200, 64, 1, 8, false, kCyclesFields, 1, -1, -1, -1, 0, nullptr},
     {"POINTS_ACCEPTED", 0x208, 64, 1, 8, false, kPointsAcceptedFields, 1, -1, -1, -1, 0, nullptr},
@@ -721,6 +749,8 @@ inline constexpr RegInfo kRegisters[] = {
     {"PE_STALL", 0x580, 64, 8, 8, false, kPeStallFields, 1, -1, -1, -1, 64, nullptr},
     {"PE_ROWS_USED", 0x5c0, 32, 8, 4, false, kPeRowsUsedFields, 1, -1, -1, -1, 32, nullptr},
     {"PE_ROWS_HWM", 0x5e0, 32, 8, 4, false, kPeRowsHwmFields, 1, -1, -1, -1, 32, nullptr},
+    {"PE_RD_WORDS", 0x600, 64, 8, 8, false, kPeRdWordsFields, 1, -1, -1, -1, 64, nullptr},
+    {"PE_WR_WORDS", 0x640, 64, 8, 8, false, kPeWrWordsFields, 1, -1, -1, -1, 64, nullptr},
 };
 inline constexpr size_t kNumRegisters = sizeof(kRegisters) / sizeof(kRegisters[0]);
 

@@ -3,9 +3,12 @@
 //
 // omu::PeModel: a C++ model of one OMU processing element (rtl/pe/omu_pe.sv) with the RTL's
 // exact arithmetic and memory layout. After any sequence of requests, word(row, bank) of the
-// model equals the RTL's bank contents bit for bit for every row below next_unused() (rows
-// at or above it were never written), and the allocator state (next unused row, stack
-// contents) is the same. It is the first oracle of the verification (the second is OctoMap).
+// model equals the RTL's node word (read back with OpRead, which flushes the PE's path cache)
+// bit for bit for every live row: below next_unused() (rows at or above it were never
+// written) and not free (on the prune stack: the RTL drops a freed row from its cache
+// unwritten, so the banks may hold older data there). The allocator state (next unused row,
+// stack contents) is the same. It is the first oracle of the verification (the second is
+// OctoMap).
 #pragma once
 
 #include <cstdint>
@@ -91,6 +94,10 @@ class PeModel {
   uint64_t root_word() const { return mem_[0][0]; }
   unsigned next_unused() const { return next_unused_; }
   const std::vector<uint32_t>& stack() const { return stack_; }  // bottom first
+  // The row is on the free stack (its words are meaningless; see above).
+  bool row_free(unsigned row) const { return row < rows_ && free_[row] != 0; }
+  // The row holds nodes: below the high-water mark and not free (row 0: the root register).
+  bool row_live(unsigned row) const { return row >= 1 && row < next_unused_ && !row_free(row); }
   unsigned rows_used() const { return next_unused_ - static_cast<unsigned>(stack_.size()); }
   bool overflow() const { return overflow_; }
   const PeCounters& counters() const { return cnt_; }
@@ -101,6 +108,7 @@ class PeModel {
   unsigned rows_;
   std::vector<uint64_t> mem_[kNumBanks];
   std::vector<uint32_t> stack_;
+  std::vector<uint8_t> free_;  // 1: the row is on stack_
   unsigned next_unused_ = 1;  // row 0 holds the PE root word (bank 0)
   bool root_valid_ = false;
   bool overflow_ = false;
