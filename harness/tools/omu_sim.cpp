@@ -448,6 +448,8 @@ Drive drive_workload(Session& sess, const Options& o, const std::vector<omu::Poi
       d.refused += b.pe[p].refused - a.pe[p].refused;
       d.busy += b.pe[p].busy - a.pe[p].busy;
       d.stall += b.pe[p].stall - a.pe[p].stall;
+      d.rd_words += b.pe[p].rd_words - a.pe[p].rd_words;
+      d.wr_words += b.pe[p].wr_words - a.pe[p].wr_words;
     }
   };
   auto scan_stats = [](const omu::HwCounters& a, const omu::HwCounters& b, uint64_t cyc) {
@@ -683,6 +685,7 @@ void fill_figures(const Options& o, const Workload& w, const omu::HwCounters& ac
   r.rays = acc.rays;
   r.voxel_updates = acc.voxel_updates;
   r.cycles = acc.cycles;
+  uint64_t busy_all = 0, updates_all = 0, rd_all = 0, wr_all = 0;
   r.cycles_per_update = acc.voxel_updates ? double(acc.cycles) / double(acc.voxel_updates) : 0.0;
   for (unsigned p = 0; p < omu::kNumPes; ++p) {
     const auto& d = acc.pe[p];
@@ -693,12 +696,24 @@ void fill_figures(const Options& o, const Workload& w, const omu::HwCounters& ac
     r.pe_expands.push_back(d.expands);
     r.pe_refused.push_back(d.refused);
     r.pe_stall.push_back(d.stall);
+    r.pe_cycles_per_update_per_pe.push_back(d.updates ? double(d.busy) / double(d.updates) : 0.0);
+    r.pe_rd_words.push_back(d.rd_words);
+    r.pe_wr_words.push_back(d.wr_words);
+    busy_all += d.busy;
+    updates_all += d.updates;
+    rd_all += d.rd_words;
+    wr_all += d.wr_words;
     r.rows_used.push_back(fin.pe[p].rows_hwm);
     r.rows_now.push_back(fin.pe[p].rows_used);
     r.prunes += d.prunes;
     r.expands += d.expands;
     r.noops += d.noops;
     r.refused += d.refused;
+  }
+  if (updates_all) {
+    r.pe_cycles_per_update = double(busy_all) / double(updates_all);
+    r.bank_rd_words_per_update = double(rd_all) / double(updates_all);
+    r.bank_wr_words_per_update = double(wr_all) / double(updates_all);
   }
   r.time_s = double(acc.cycles) / (o.clock_ghz * 1e9);
   if (r.time_s > 0) {

@@ -191,6 +191,10 @@ module omu_core #(
       .req_valid_i   (q_out_valid[p]),
       .req_ready_o   (q_out_ready[p]),
       .req_i         (q_out_data[p]),
+      .req_comb_i    (1'b0),  // combined updates: sent by a combining stage, not yet here
+      .req_d_i       ('0),
+      .req_l_i       ('0),
+      .req_h_i       ('0),
       .rsp_valid_o   (pe_rsp_valid[p]),
       .rsp_ready_i   (rsp_ready_i && rsp_pe_q == 3'(p)),
       .rsp_o         (pe_rsp_s),

@@ -26,6 +26,13 @@
 //
 // Request port (valid/ready; req_i must hold while req_valid_i & !req_ready_o):
 //   OpUpdate  key + hit: one updateNode(key, hit ? cfg_hit_i : cfg_miss_i). No response.
+//             With req_comb_i: the combined clamped add of ../shared/spec/exact-reordering.md
+//             (B) instead, value := min(H, max(L, (value, or 0 if unknown) + D)) with D, L, H
+//             from req_d_i, req_l_i, req_h_i: any run of updates of one voxel, composed. A
+//             hit or a miss is the case (delta, clamp_min, clamp_max), and the datapath is the
+//             same; only the early no-op differs: a combined update of an existing node is a
+//             no-op when it leaves the value as it is, a hit or a miss when OctoMap's own test
+//             says so (the value at the clamp in the update's direction).
 //   OpQuery   key: search(key); one response (status, depth, log-odds).
 //   OpRead    row = {key.y, key.x}, bank = key.z[2:0]: one response with that node word
 //             (row 0 bank 0: the PE root word; 0 for a row outside the memory).
@@ -69,6 +76,10 @@ module omu_pe #(
   input  logic                  req_valid_i,
   output logic                  req_ready_o,
   input  omu_pkg::pe_req_t      req_i,
+  input  logic                  req_comb_i,   // OpUpdate: the combined clamped add (D, L, H)
+  input  logic signed [omu_pkg::LogOddsW:0] req_d_i,  // D (17 bits: |D| <= H - L)
+  input  omu_pkg::logodds_t     req_l_i,      // L
+  input  omu_pkg::logodds_t     req_h_i,      // H (L <= H)
 
   // Responses (OpQuery, OpRead)
   output logic                  rsp_valid_o,
@@ -104,7 +115,8 @@ module omu_pe #(
   localparam int unsigned Levels = omu_pkg::TreeDepth;  // levels 1..16, index = level - 1
   localparam int unsigned SW = RowW + 32;  // slot word: {ptr[RowW-1:0], tags, lo}
   localparam int unsigned KW = 3 * omu_pkg::KeyW;
-  localparam int unsigned QW = 2 + KW + 4 * LW;  // queue entry: op, key, delta, clamps, threshold
+  // Queue entry: op, key, combined, delta (17 bits), the clamps (L, H), threshold.
+  localparam int unsigned QW = 2 + KW + 1 + (LW + 1) + 3 * LW;
   localparam logic [3:0] LeafIdx = 4'(Levels - 1);
 
   typedef logic [SW-1:0]    sword_t;
@@ -134,12 +146,13 @@ module omu_pe #(
     leaf_tag = ($signed(lo) >= $signed(thres)) ? omu_pkg::TagOccupied : omu_pkg::TagFree;
   endfunction
 
-  function automatic logic [LW-1:0] clamp_add(logic [LW-1:0] lo, logic [LW-1:0] d,
+  // min(cmax, max(cmin, lo + d)), with cmin <= cmax (a hit or a miss: the clamps).
+  function automatic logic [LW-1:0] clamp_add(logic [LW-1:0] lo, logic [LW:0] d,
                                               logic [LW-1:0] cmin, logic [LW-1:0] cmax);
-    logic signed [LW:0] s;
-    s = $signed({lo[LW-1], lo}) + $signed({d[LW-1], d});
-    if (s < $signed({cmin[LW-1], cmin})) clamp_add = cmin;
-    else if (s > $signed({cmax[LW-1], cmax})) clamp_add = cmax;
+    logic signed [LW+1:0] s;
+    s = $signed({{2{lo[LW-1]}}, lo}) + $signed({d[LW], d});
+    if (s < $signed({{2{cmin[LW-1]}}, cmin})) clamp_add = cmin;
+    else if (s > $signed({{2{cmax[LW-1]}}, cmax})) clamp_add = cmax;
     else clamp_add = s[LW-1:0];
   endfunction
 
@@ -159,10 +172,19 @@ module omu_pe #(
   logic [QW-1:0]      q_in, q_out;
   logic [1:0]         h_op;
   logic [KW-1:0]      hk;
-  logic [LW-1:0]      h_delta, h_cmin, h_cmax, h_thres;
+  logic               h_comb;
+  logic [LW:0]        h_delta;
+  logic [LW-1:0]      h_cmin, h_cmax, h_thres;
 
-  assign q_in = {req_i.op, req_i.key, (req_i.hit ? cfg_hit_i : cfg_miss_i), cfg_clamp_min_i,
-                 cfg_clamp_max_i, cfg_occ_thres_i};
+  always_comb begin
+    if (req_comb_i && req_i.op == omu_pkg::OpUpdate) begin
+      q_in = {req_i.op, req_i.key, 1'b1, req_d_i, req_l_i, req_h_i, cfg_occ_thres_i};
+    end else begin
+      q_in = {req_i.op, req_i.key, 1'b0,
+              (req_i.hit ? {cfg_hit_i[LW-1], cfg_hit_i} : {cfg_miss_i[LW-1], cfg_miss_i}),
+              cfg_clamp_min_i, cfg_clamp_max_i, cfg_occ_thres_i};
+    end
+  end
 
   omu_fifo #(
     .Depth(2),
@@ -183,8 +205,9 @@ module omu_pe #(
   );
 
   assign h_op    = q_out[QW-1 -: 2];
-  assign hk      = q_out[4*LW +: KW];
-  assign h_delta = q_out[3*LW +: LW];
+  assign hk      = q_out[4*LW + 2 +: KW];
+  assign h_comb  = q_out[4*LW + 1];
+  assign h_delta = q_out[3*LW +: LW + 1];
   assign h_cmin  = q_out[2*LW +: LW];
   assign h_cmax  = q_out[LW +: LW];
   assign h_thres = q_out[0 +: LW];
@@ -193,6 +216,11 @@ module omu_pe #(
   // State
   // ---------------------------------------------------------------------------------------
   state_e state_d, state_q;
+  // One flip-flop per datapath enable, loaded with the decode of the next state (EnablesFollow-
+  // State_A): decoded from state_q, the enables of the walk and of the walk up are visibly
+  // exclusive, and Yosys's share pass then merges their multiplexers and adders into shared
+  // cells with muxed inputs, which deepens both paths (as in omu_ray_caster).
+  logic               st_walk_q, st_up_q;
   logic [3:0]         lvl_d, lvl_q;       // StAlloc/StUp: index (level - 1) of the node
   logic [3:0]         tidx_d, tidx_q;     // index of the terminal node of the walk
   logic               expand_d, expand_q; // terminal node was pruned: rows below are expanded
@@ -261,10 +289,11 @@ module omu_pe #(
   logic [4:0]         need_rows;
   logic [RowCntW:0]   avail_rows;
   logic               noop;
+  logic               refuse;             // the update needs more rows than are free
   logic [LW-1:0]      leaf_lo;            // the terminal's new value (terminal at a leaf)
   logic               leaf_tags;          // the depth-16 word of the walk has child tags
 
-  assign walk_on = (state_q == StWalk) && q_valid &&
+  assign walk_on = st_walk_q && q_valid &&
                    (h_op == omu_pkg::OpUpdate || h_op == omu_pkg::OpQuery);
 
   always_comb begin
@@ -274,7 +303,7 @@ module omu_pe #(
     end
     wex = '0;  winn = '0;  whit = '0;  wreach = '0;  wterm = '0;  wmiss = '0;
     t_lo = '0;  t_ex = 1'b0;  t_idx = '0;  m_idx = '0;  m_ptr = '0;
-    need_rows = '0;  avail_rows = '0;  noop = 1'b0;  leaf_lo = '0;  leaf_tags = 1'b0;
+    need_rows = '0;  avail_rows = '0;  noop = 1'b0;  refuse = 1'b0;  leaf_lo = '0;  leaf_tags = 1'b0;
     if (walk_on) begin
       wv[0]   = root_word_q;
       wex[0]  = root_valid_q;
@@ -297,26 +326,35 @@ module omu_pe #(
       for (int unsigned l = 1; l < Levels; l++) begin
         wreach[l] = wreach[l-1] && winn[l-1] && whit[l];
       end
+      avail_rows = (RowCntW+1)'(stk_count) + (RowCntW+1)'(Rows) - (RowCntW+1)'(next_unused_q);
+      // Exactly one level ends the walk (WalkEndsOnce_A), so the selects are AND-OR trees, not
+      // priority chains; the refusal is decided per level in parallel (need = 15 - l rows).
       for (int unsigned l = 0; l < Levels; l++) begin
         wterm[l] = wreach[l] && !winn[l];
         if (l < Levels - 1) wmiss[l] = wreach[l] && winn[l] && !whit[l+1];
-        if (wterm[l]) begin
-          t_lo   = wv[l][LW-1:0];
-          t_ex   = wex[l];
-          t_idx  = 4'(l);
-        end
-        if (wmiss[l]) begin
-          m_idx = 4'(l);
-          m_ptr = wv[l][32 +: RowW];
-        end
+        t_lo   = t_lo | ({LW{wterm[l]}} & wv[l][LW-1:0]);
+        t_ex   = t_ex | (wterm[l] && wex[l]);
+        t_idx  = t_idx | ({4{wterm[l]}} & 4'(l));
+        m_idx  = m_idx | ({4{wmiss[l]}} & 4'(l));
+        m_ptr  = m_ptr | ({RowW{wmiss[l]}} & wv[l][32 +: RowW]);
+        refuse = refuse | (wterm[l] && ((RowCntW+1)'(Levels - 1 - l) > avail_rows));
       end
       leaf_tags  = (wv[LeafIdx][31:16] != '0);
       need_rows  = 5'(LeafIdx - t_idx);
-      avail_rows = (RowCntW+1)'(stk_count) + (RowCntW+1)'(Rows) - (RowCntW+1)'(next_unused_q);
-      noop = t_ex &&
-          ((!h_delta[LW-1] && ($signed(t_lo) >= $signed(h_cmax))) ||
-           ((h_delta[LW-1] || h_delta == '0) && ($signed(t_lo) <= $signed(h_cmin))));
-      leaf_lo = clamp_add(t_ex ? t_lo : '0, h_delta, h_cmin, h_cmax);
+      // The new value of a depth-16 terminal (used only when the walk ends there).
+      leaf_lo = clamp_add(wex[LeafIdx] ? wv[LeafIdx][LW-1:0] : '0, h_delta, h_cmin, h_cmax);
+      if (h_comb) begin
+        // min(H, max(L, v + D)) == v, without the adder: D = 0 and v inside [L, H], or v at
+        // the bound D moves it against.
+        noop = t_ex &&
+            ((h_delta == '0 && $signed(t_lo) >= $signed(h_cmin) && $signed(t_lo) <= $signed(h_cmax)) ||
+             (h_delta[LW] && t_lo == h_cmin) || (!h_delta[LW] && h_delta != '0 && t_lo == h_cmax));
+      end else begin
+        // OctoMap's early abort (updateNodeRecurs): at the clamp in the update's direction.
+        noop = t_ex &&
+            ((!h_delta[LW] && ($signed(t_lo) >= $signed(h_cmax))) ||
+             ((h_delta[LW] || h_delta == '0) && ($signed(t_lo) <= $signed(h_cmin))));
+      end
     end
   end
 
@@ -336,18 +374,20 @@ module omu_pe #(
   logic [LW-1:0]      up_max;
   sword_t             up_new;
   logic               up_early;       // unchanged ancestor: stop without writing
+  logic               up_lo_same;     // the max of the children is the old value
+  logic               up_none_above, up_one_equal;
 
   // Max of the existing children: a balanced tree of three levels.
   logic [NB-1:0]      mx_v1;  logic [NB*LW-1:0] mx_l1;
   logic [3:0]         mx_v2;  logic [4*LW-1:0]  mx_l2;
   logic [1:0]         mx_v3;  logic [2*LW-1:0]  mx_l3;
 
-  assign up_on = (state_q == StUp);
+  assign up_on = st_up_q;
 
   always_comb begin
     up_bank = '0;  up_cbank = '0;  up_old = '0;  up_row = '0;  up_child = '0;  up_ctag = '0;
     up_tags = '0;  up_all_leaf = 1'b0;  up_all_eq = 1'b0;  up_prune = 1'b0;  up_max = '0;
-    up_new = '0;  up_early = 1'b0;
+    up_new = '0;  up_early = 1'b0;  up_lo_same = 1'b0;  up_none_above = 1'b0;  up_one_equal = 1'b0;
     mx_v1 = '0;  mx_l1 = '0;  mx_v2 = '0;  mx_l2 = '0;  mx_v3 = '0;  mx_l3 = '0;
     if (up_on) begin
       up_bank  = (lvl_q == 4'd0) ? 3'd0 : key_child(hk, lvl_q);
@@ -390,7 +430,17 @@ module omu_pe #(
       end else begin
         up_new = {up_old[SW-1:32], up_tags, up_max};
       end
-      up_early = (lvl_q < tidx_q) && (up_new == up_old);
+      // Unchanged (the walk up stops): not pruned, the same tags, and the max of the existing
+      // children equal to the old value, i.e. no child above it and one equal to it. Decided
+      // from the children in parallel, not through up_max, so the stop is as shallow as the
+      // tags; up_new's data path alone goes through the max.
+      up_none_above = 1'b1;
+      for (int unsigned i = 0; i < NB; i++) begin
+        if (mx_v1[i] && $signed(mx_l1[i*LW +: LW]) > $signed(up_old[LW-1:0])) up_none_above = 1'b0;
+        if (mx_v1[i] && mx_l1[i*LW +: LW] == up_old[LW-1:0]) up_one_equal = 1'b1;
+      end
+      up_lo_same = up_none_above && up_one_equal;
+      up_early = (lvl_q < tidx_q) && !up_prune && (up_tags == up_old[31:16]) && up_lo_same;
     end
   end
 
@@ -495,7 +545,7 @@ module omu_pe #(
               end else if (noop) begin
                 inc_noop = 1'b1;
                 q_pop = 1'b1;
-              end else if ((RowCntW+1)'(need_rows) > avail_rows) begin
+              end else if (refuse) begin
                 inc_refused = 1'b1;
                 overflow_d = 1'b1;
                 q_pop = 1'b1;
@@ -686,6 +736,8 @@ module omu_pe #(
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       state_q       <= StWalk;
+      st_walk_q     <= 1'b1;
+      st_up_q       <= 1'b0;
       lvl_q         <= '0;
       tidx_q        <= '0;
       expand_q      <= 1'b0;
@@ -708,6 +760,8 @@ module omu_pe #(
       cnt_wr_q      <= '0;
     end else if (clr_i) begin
       state_q       <= StWalk;
+      st_walk_q     <= 1'b1;
+      st_up_q       <= 1'b0;
       lvl_q         <= '0;
       tidx_q        <= '0;
       expand_q      <= 1'b0;
@@ -730,6 +784,8 @@ module omu_pe #(
       cnt_wr_q      <= '0;
     end else begin
       state_q       <= state_d;
+      st_walk_q     <= (state_d == StWalk);
+      st_up_q       <= (state_d == StUp);
       lvl_q         <= lvl_d;
       tidx_q        <= tidx_d;
       expand_q      <= expand_d;
@@ -872,6 +928,8 @@ module omu_pe #(
                            req_valid_i && $stable(req_i))
   `OMU_ASSERT(RspStable_A, rsp_valid_o && !rsp_ready_i && !clr_i |=>
                            rsp_valid_o && $stable(rsp_o))
+  `OMU_ASSERT(CombBoundsOrdered_A, req_valid_i && req_comb_i && req_i.op == omu_pkg::OpUpdate |->
+                                   $signed(req_l_i) <= $signed(req_h_i))
   // The walk ends exactly once: at a terminal node or at the first row not cached.
   `OMU_ASSERT(WalkEndsOnce_A, walk_on |-> $onehot({wterm, wmiss}))
   `OMU_ASSERT(DescendPtrInRange_A, walk_on && wmiss != '0 |-> m_ptr != '0 && 32'(m_ptr) < 32'(Rows))
@@ -882,6 +940,7 @@ module omu_pe #(
   `OMU_ASSERT(NextUnusedInRange_A, next_unused_q >= RowCntW'(1) && next_unused_q <= RowCntW'(Rows))
   `OMU_ASSERT(AllocHasRow_A, state_q == StAlloc |-> !stk_empty || next_unused_q < RowCntW'(Rows))
   `OMU_ASSERT(NoStackOverflow_A, stk_push |-> !stk_full)
+  `OMU_ASSERT(EnablesFollowState_A, st_walk_q == (state_q == StWalk) && st_up_q == (state_q == StUp))
   `OMU_ASSERT(UpLevelInRange_A, state_q == StUp |-> lvl_q < LeafIdx)
   `OMU_ASSERT(UpHasChildren_A, state_q == StUp |-> slot_v_q[lvl_q + 4'd1])
   // The three event sources are exclusive (one state each), so no event is lost.

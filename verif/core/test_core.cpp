@@ -79,9 +79,11 @@ TEST(Core, OnePeBurstStallsAndCounts) {
   omu::Dut<Vomu_core> dut;
   Core core(dut, kRows);
   // 200 updates to PE 6 back to back: its queue fills, the stream stalls, nothing is lost.
+  // Every update creates a voxel (the decision, then at least one level of the walk up: two
+  // cycles or more), so a stream of one update per cycle waits at least once per update.
   for (int i = 0; i < 200; ++i) core.update(Key{uint16_t(0x1000 + i), uint16_t(0x9000), uint16_t(0x9000)}, true);
   core.drain();
-  EXPECT_GT(core.blocked(6), 1000u);
+  EXPECT_GE(core.blocked(6), 200u);
   EXPECT_EQ(core.counter(dut->cnt_updates_o, 6), 200u);
   EXPECT_EQ(core.counter(dut->cnt_updates_o, 0), 0u);
   core.expect_state_equal();

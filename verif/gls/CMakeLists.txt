@@ -14,7 +14,7 @@
 #      test_top_gls (not in `make` or ctest: the omu_top netlist takes Yosys ~10 minutes):
 #      `make gls-top`.
 
-set(OMU_GLS_PLANT "path_word_val[16]" CACHE STRING
+set(OMU_GLS_PLANT "up_max[3]" CACHE STRING
     "The net whose driving gate the planted netlist complements (scripts/gls_netlist.sh --plant)")
 set(OMU_GLS_WINDOW 40000 CACHE STRING
     "Updates of the real-scan window of PeGls.RealScanStreamMatchesRtlAndModel (CI budget; env OMU_GLS_WINDOW overrides)")

@@ -39,6 +39,10 @@ module omu_pe_gls #(
   input  logic                  req_valid_i,
   output logic                  req_ready_o,
   input  omu_pkg::pe_req_t      req_i,
+  input  logic                  req_comb_i,
+  input  logic signed [omu_pkg::LogOddsW:0] req_d_i,
+  input  omu_pkg::logodds_t     req_l_i,
+  input  omu_pkg::logodds_t     req_h_i,
   output logic                  rsp_valid_o,
   input  logic                  rsp_ready_i,
   output omu_pkg::pe_rsp_t      rsp_o,
@@ -53,6 +57,8 @@ module omu_pe_gls #(
   output logic [CntW-1:0]       cnt_expands_o,
   output logic [CntW-1:0]       cnt_refused_o,
   output logic [CntW-1:0]       cnt_busy_o,
+  output logic [CntW-1:0]       cnt_rd_words_o,
+  output logic [CntW-1:0]       cnt_wr_words_o,
   output logic [RowCntW-1:0]    rows_used_o,
   output logic [RowCntW-1:0]    rows_hwm_o,
   output omu_pkg::pe_event_t    event_o,
@@ -67,6 +73,7 @@ module omu_pe_gls #(
   omu_pkg::word_t        rtl_root_word_o;
   logic [CntW-1:0]       rtl_cnt_updates_o, rtl_cnt_noops_o, rtl_cnt_prunes_o;
   logic [CntW-1:0]       rtl_cnt_expands_o, rtl_cnt_refused_o, rtl_cnt_busy_o;
+  logic [CntW-1:0]       rtl_cnt_rd_words_o, rtl_cnt_wr_words_o;
   logic [RowCntW-1:0]    rtl_rows_used_o, rtl_rows_hwm_o;
   omu_pkg::pe_event_t    rtl_event_o;
 
@@ -85,6 +92,10 @@ module omu_pe_gls #(
     .req_valid_i,
     .req_ready_o   (rtl_req_ready_o),
     .req_i,
+    .req_comb_i,
+    .req_d_i,
+    .req_l_i,
+    .req_h_i,
     .rsp_valid_o   (rtl_rsp_valid_o),
     .rsp_ready_i,
     .rsp_o         (rtl_rsp_o),
@@ -99,6 +110,8 @@ module omu_pe_gls #(
     .cnt_expands_o (rtl_cnt_expands_o),
     .cnt_refused_o (rtl_cnt_refused_o),
     .cnt_busy_o    (rtl_cnt_busy_o),
+    .cnt_rd_words_o (rtl_cnt_rd_words_o),
+    .cnt_wr_words_o (rtl_cnt_wr_words_o),
     .rows_used_o   (rtl_rows_used_o),
     .rows_hwm_o    (rtl_rows_hwm_o),
     .event_o       (rtl_event_o)
@@ -117,6 +130,10 @@ module omu_pe_gls #(
     .req_valid_i,
     .req_ready_o,
     .req_i,
+    .req_comb_i,
+    .req_d_i,
+    .req_l_i,
+    .req_h_i,
     .rsp_valid_o,
     .rsp_ready_i,
     .rsp_o,
@@ -131,6 +148,8 @@ module omu_pe_gls #(
     .cnt_expands_o,
     .cnt_refused_o,
     .cnt_busy_o,
+    .cnt_rd_words_o,
+    .cnt_wr_words_o,
     .rows_used_o,
     .rows_hwm_o,
     .event_o
@@ -139,7 +158,7 @@ module omu_pe_gls #(
   // ---------------------------------------------------------------------------------------
   // The comparison, at every rising edge
   // ---------------------------------------------------------------------------------------
-  localparam int unsigned NumOut = 16;  // the outputs of omu_pe, all compared
+  localparam int unsigned NumOut = 18;  // the outputs of omu_pe, all compared
 
   logic [63:0]       cycles_q = '0;
   logic [63:0]       mismatches_q = '0;
@@ -172,6 +191,8 @@ module omu_pe_gls #(
     `OMU_GLS_CMP(13, rows_used_o)
     `OMU_GLS_CMP(14, rows_hwm_o)
     `OMU_GLS_CMP(15, event_o)
+    `OMU_GLS_CMP(16, cnt_rd_words_o)
+    `OMU_GLS_CMP(17, cnt_wr_words_o)
   end
 
   always_ff @(posedge clk_i) begin : compare
@@ -191,6 +212,8 @@ module omu_pe_gls #(
     `OMU_GLS_MSG(13, rows_used_o)
     `OMU_GLS_MSG(14, rows_hwm_o)
     `OMU_GLS_MSG(15, event_o)
+    `OMU_GLS_MSG(16, cnt_rd_words_o)
+    `OMU_GLS_MSG(17, cnt_wr_words_o)
     cycles_q <= cycles_q + 64'd1;
     if (diff != '0) mismatches_q <= mismatches_q + 64'd1;
   end

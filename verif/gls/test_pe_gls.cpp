@@ -236,7 +236,7 @@ TEST(PeGls, RealScanStreamMatchesRtlAndModel) {
       (unsigned long long)r.queries, (unsigned long long)r.reads, (unsigned long long)r.reads_checked,
       r.block_cleared ? " (after an OpClear: the memory was full)" : "", (unsigned long long)r.block_prunes, (unsigned long long)r.block_expands, (unsigned long long)r.sparse,
       (unsigned long long)r.refused, r.more);
-  std::printf("[gls] %llu cycles, 16 outputs of omu_pe compared at every edge: %llu cycles differ; %.1f s (%.0f cycles/s)\n",
+  std::printf("[gls] %llu cycles, 18 outputs of omu_pe compared at every edge: %llu cycles differ; %.1f s (%.0f cycles/s)\n",
               (unsigned long long)dut->gls_cycles_o, (unsigned long long)dut->gls_mismatches_o, secs,
               double(dut->gls_cycles_o) / secs);
 }

@@ -273,13 +273,14 @@ TEST(OmuSim, UpdatesEndToEndWithExportAndJson) {
                         "assertion_failures", "protocol_errors", "exit_code"})
     EXPECT_TRUE(j.contains(k) && j[k].is_number_integer()) << k << " in\n" << j.dump(2);
   for (const char* k : {"resolution", "clock_ghz", "cycles_per_update", "time_s", "scans_per_s", "frames_per_s_320x240",
-                        "updates_per_s", "wall_s", "sim_wall_s"})
+                        "updates_per_s", "wall_s", "sim_wall_s", "pe_cycles_per_update", "bank_rd_words_per_update",
+                        "bank_wr_words_per_update"})
     EXPECT_TRUE(j.contains(k) && j[k].is_number()) << k << " in\n" << j.dump(2);
   for (const char* k : {"input", "format", "mode", "check", "scan_range", "hw_errors", "ot", "bt", "trace", "trace_event",
                         "first_protocol_error", "result", "sim_build"})
     EXPECT_TRUE(j.contains(k) && j[k].is_string()) << k << " in\n" << j.dump(2);
   for (const char* k : {"pe_busy", "pe_updates", "pe_noops", "pe_prunes", "pe_expands", "pe_refused", "pe_stall",
-                        "rows_used", "rows_now"})
+                        "rows_used", "rows_now", "pe_cycles_per_update_per_pe", "pe_rd_words", "pe_wr_words"})
     EXPECT_TRUE(j.contains(k) && j[k].is_array() && j[k].size() == 8) << k << " in\n" << j.dump(2);  // 8 PEs
   EXPECT_TRUE(j.value("max_range", nlohmann::json(0)).is_null());
   EXPECT_TRUE(j.value("assertion_error", true) == false && j.value("checked", false) == true);

@@ -63,6 +63,7 @@ class PeDriver {
       : dut_(dut), model_(rows), src_(pat.src), sink_(pat.sink), dice_(seed) {
     set_params(default_params());
     dut_->req_valid_i = 0;
+    dut_->req_comb_i = 0;
     dut_->rsp_ready_i = 0;
     dut_->err_clear_i = 0;
     dut_->clr_i = 0;
@@ -93,12 +94,27 @@ class PeDriver {
     dut_->req_valid_i = 0;
     // Scramble the held data after the transfer: the PE must not depend on it.
     dut_->req_i = dice_.bits();
+    dut_->req_comb_i = dice_.bits() & 1;
+    dut_->req_d_i = static_cast<uint32_t>(dice_.bits()) & 0x1ffffu;
+    dut_->req_l_i = static_cast<uint16_t>(dice_.bits());
+    dut_->req_h_i = static_cast<uint16_t>(dice_.bits());
     dut_.eval();
   }
 
   UpdateResult update(const Key& k, bool hit) {
+    dut_->req_comb_i = 0;
     send(kOpUpdate, hit, k);
     return model_.update(k, hit, params_);
+  }
+
+  // The combined clamped add: value := min(hi, max(lo, value + d)) (req_comb_i).
+  UpdateResult update_clamped(const Key& k, int32_t d, int16_t lo, int16_t hi) {
+    dut_->req_comb_i = 1;
+    dut_->req_d_i = static_cast<uint32_t>(d) & 0x1ffffu;
+    dut_->req_l_i = static_cast<uint16_t>(lo);
+    dut_->req_h_i = static_cast<uint16_t>(hi);
+    send(kOpUpdate, dice_.bits() & 1, k);  // the hit bit is ignored
+    return model_.update_clamped(k, d, lo, hi, params_);
   }
 
   PeRsp query_raw(const Key& k) {
@@ -126,6 +142,7 @@ class PeDriver {
     k.y = static_cast<uint16_t>(row >> 16);
     k.z = static_cast<uint16_t>(bank);
     send(kOpRead, false, k);
+    model_.read_access(row, bank);
     const PeRsp r = wait_rsp();
     EXPECT_EQ(r.op, kOpRead);
     return r.word;
@@ -164,6 +181,9 @@ class PeDriver {
     EXPECT_EQ(dut_->cnt_prunes_o, c.prunes);
     EXPECT_EQ(dut_->cnt_expands_o, c.expands);
     EXPECT_EQ(dut_->cnt_refused_o, c.refused);
+    // The bank traffic of the path cache, before the readbacks below add to it.
+    EXPECT_EQ(dut_->cnt_rd_words_o, c.rd_words) << replay_;
+    EXPECT_EQ(dut_->cnt_wr_words_o, c.wr_words) << replay_;
     uint64_t compared = 0, bad = 0;
     auto check = [&](uint32_t row, unsigned bank) {
       const uint64_t rtl = read_word(row, bank), mod = model_.word(row, bank);

@@ -288,6 +288,58 @@ TEST_P(PeRandom, SparseKeysMatchModel) {
   pe.expect_memory_equal();
 }
 
+// The combined clamped add with arbitrary (D, L, H), mixed with hits and misses: D over the
+// whole 17-bit range (sums that leave 16 bits), L = H (constant functions), the extreme
+// bounds, clustered keys (prunes and expansions of combined values). RTL against the model.
+TEST_P(PeRandom, CombinedUpdatesMatchModel) {
+  const uint64_t seed = omu::tb::seed(0xc0b0000 + GetParam().src.pct() * 7 + GetParam().sink.pct());
+  omu::Dut<Vomu_pe> dut;
+  Pe pe(dut, kRows, GetParam(), seed);
+  pe.set_replay(omu::tb::replay(seed));
+  std::mt19937_64 rng(seed);
+  auto s16 = [&] { return static_cast<int16_t>(rng()); };
+  for (int i = 0; i < 3000; ++i) {
+    const Key k{static_cast<uint16_t>(0x2340 + rng() % 8), static_cast<uint16_t>(0x5670 + rng() % 8),
+                static_cast<uint16_t>(0x1230 + rng() % 8)};
+    switch (rng() % 6) {
+      case 0: pe.update(k, rng() & 1); break;
+      case 1: {  // anything
+        int16_t lo = s16(), hi = s16();
+        if (lo > hi) std::swap(lo, hi);
+        pe.update_clamped(k, static_cast<int32_t>(rng() % 131072) - 65536, lo, hi);
+        break;
+      }
+      case 2: {  // constant
+        const int16_t v = static_cast<int16_t>(int(rng() % 5) * 1000 - 2000);
+        pe.update_clamped(k, static_cast<int32_t>(rng() % 2000) - 1000, v, v);
+        break;
+      }
+      case 3:  // extreme bounds and D
+        pe.update_clamped(k, (rng() & 1) ? 65535 : -65536, -32768, 32767);
+        break;
+      default: {  // a short run of the default parameters, combined
+        const omu::PeParams& p = pe.params();
+        int32_t d = 0;
+        int16_t lo = p.clamp_min, hi = p.clamp_max;
+        const int n = 1 + int(rng() % 6);
+        for (int j = 0; j < n; ++j) {
+          const int32_t u = (rng() & 1) ? p.hit : p.miss;
+          if (j == 0) {
+            d = u;
+          } else {
+            d += u;
+            lo = static_cast<int16_t>(std::clamp<int32_t>(lo + u, p.clamp_min, p.clamp_max));
+            hi = static_cast<int16_t>(std::clamp<int32_t>(hi + u, p.clamp_min, p.clamp_max));
+          }
+        }
+        pe.update_clamped(k, lo == hi ? 0 : d, lo, hi);
+      }
+    }
+    if (i % 50 == 0) pe.query(k);
+  }
+  pe.expect_memory_equal();
+}
+
 INSTANTIATE_TEST_SUITE_P(Handshake, PeRandom,
                          ::testing::Values(omu::tb::patterns::none(), omu::tb::patterns::source_idle(40),
                                            omu::tb::patterns::sink_stall(60),

@@ -65,6 +65,7 @@ TEST(PeMemFull, RefusesWhenFullAndKeepsTheMap) {
   pe.expect_memory_equal();
   // After clearing the map everything fits again.
   pe.clear_map();
+  pe.drain();  // the clear waits in the PE's request queue for a cycle
   EXPECT_FALSE(dut->overflow_o);
   EXPECT_EQ(pe.update(key_at(fit), true), omu::UpdateResult::kApplied);
   pe.expect_memory_equal();

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "Vomu_pe.h"
@@ -39,6 +40,7 @@ struct RunResult {
   uint64_t svc_min = 0, svc_median = 0, svc_max = 0;
   double svc_mean = 0;
   unsigned rows_used = 0, rows_hwm = 0;
+  uint64_t busy = 0, rd_words = 0, wr_words = 0;  // PE counters at the end of the stream
   omu::ref::CompareReport vs_quant, vs_float;
   uint64_t touched_class_mismatch = 0, touched_depth_mismatch = 0;
 };
@@ -82,6 +84,10 @@ RunResult run_and_compare(const std::vector<VoxelUpdate>& ups, int octant, const
   }
   r.rows_used = dut->rows_used_o;
   r.rows_hwm = dut->rows_hwm_o;
+  // Before the readbacks below (an OpRead flushes the path cache and reads).
+  r.busy = dut->cnt_busy_o;
+  r.rd_words = dut->cnt_rd_words_o;
+  r.wr_words = dut->cnt_wr_words_o;
 
   // Oracle 1: the model, bit for bit.
   pe.expect_memory_equal();
@@ -113,6 +119,10 @@ RunResult run_and_compare(const std::vector<VoxelUpdate>& ups, int octant, const
       what.c_str(), (unsigned long long)r.updates, (unsigned long long)r.distinct,
       (unsigned long long)r.cycles, (unsigned long long)r.svc_min, (unsigned long long)r.svc_median,
       r.svc_mean, (unsigned long long)r.svc_max, r.rows_used, r.rows_hwm, kRows);
+  const double n = r.updates ? double(r.updates) : 1.0;
+  std::printf("[omu]   busy cycles/update %.3f; bank words per update: %.2f read, %.2f written (path cache "
+              "not flushed)\n",
+              double(r.busy) / n, double(r.rd_words) / n, double(r.wr_words) / n);
   std::printf("[omu]   vs OctoMap quantised params: %s\n", r.vs_quant.summary().c_str());
   std::printf("[omu]   vs OctoMap float defaults:   %s\n", r.vs_float.summary().c_str());
   std::printf("[omu]   touched voxels queried: %llu, class mismatches %llu, depth mismatches %llu\n",
@@ -217,6 +227,96 @@ TEST(PeOctomap, Real3dtkFirstScan) {
   // scripts/synth_rows.py --scan): stream its first 400 k updates. What a PE does when its
   // memory is full is tested on a 64-row PE (test_pe_memfull.cpp), not with this scan.
   run_real(omu::ref::load_graph(p, 1), 30.0, 400000, "3dtk scan 0 0.2 m maxrange 30");
+}
+
+// The combined clamped add (../shared/spec/exact-reordering.md, B and A): the stream in windows
+// of `window` updates; in each window every voxel's updates, in their order, become one
+// (D, L, H) (D' = D + d, L' = clamp(L + d), H' = clamp(H + d), from D = 0, L = -inf, H = +inf;
+// D = 0 once L = H), sent once per voxel in the order of first appearance. OctoMap (quantised
+// parameters) gets every original update in order: the trees must be identical, and the RTL
+// equal to the model (which applies the same combined updates).
+struct Combined {
+  Key key;
+  int32_t d = 0;
+  int16_t lo = 0, hi = 0;
+  bool started = false;
+};
+
+void run_combined(const std::vector<VoxelUpdate>& ups, int octant, size_t window, const std::string& what,
+                  bool expect_fewer = true, double res = kRes) {
+  omu::events::set_record(false);
+  omu::Dut<Vomu_pe> dut;
+  Pe pe(dut, kRows);
+  pe.set_replay(what);
+  const omu::PeParams& p = pe.params();
+  Reference quant = Reference::quantized(res, p);
+  auto clamp = [&](int32_t v) { return static_cast<int16_t>(std::clamp<int32_t>(v, p.clamp_min, p.clamp_max)); };
+  uint64_t sent = 0, noops = 0, max_abs_d = 0;
+  for (size_t w0 = 0; w0 < ups.size(); w0 += window) {
+    std::vector<Combined> order;
+    std::unordered_map<uint64_t, size_t> at;
+    for (size_t i = w0; i < std::min(ups.size(), w0 + window); ++i) {
+      const auto& u = ups[i];
+      quant.apply(u);
+      auto [it, fresh] = at.emplace(pack(u.key), order.size());
+      if (fresh) order.push_back(Combined{u.key});
+      Combined& c = order[it->second];
+      const int32_t d = u.hit ? p.hit : p.miss;
+      if (!c.started) {
+        c = Combined{u.key, d, p.clamp_min, p.clamp_max, true};
+      } else {
+        c.d += d;
+        c.lo = clamp(c.lo + d);
+        c.hi = clamp(c.hi + d);
+      }
+      if (c.lo == c.hi) c.d = 0;  // constant: D no longer matters
+    }
+    for (const Combined& c : order) {
+      max_abs_d = std::max<uint64_t>(max_abs_d, uint64_t(std::abs(c.d)));
+      ASSERT_LT(std::abs(c.d), 65536) << "D outside the 17-bit port at key " << omu::ref::to_string(c.key);
+      if (pe.update_clamped(c.key, c.d, c.lo, c.hi) == omu::UpdateResult::kNoop) ++noops;
+      ++sent;
+    }
+  }
+  pe.drain();
+  pe.expect_memory_equal();
+  std::vector<omu::Leaf> leaves;
+  const omu::TreeStats st = omu::walk_pe_tree(pe.rtl_fetch(), dut->root_valid_o, octant, kRows,
+                                              [&](const omu::Leaf& l) { leaves.push_back(l); });
+  const auto vs = omu::ref::compare_leaves(quant, octant, leaves, st.nodes, p.occ_thres);
+  std::printf("[omu] %s: %zu ray updates in windows of %zu -> %llu combined updates (%llu no-ops), max |D| %llu; "
+              "vs OctoMap (every update, quantised params): %s\n",
+              what.c_str(), ups.size(), window, (unsigned long long)sent, (unsigned long long)noops,
+              (unsigned long long)max_abs_d, vs.summary().c_str());
+  EXPECT_TRUE(vs.ok()) << vs.summary();
+  EXPECT_LE(sent, ups.size());
+  if (expect_fewer) EXPECT_LT(sent, ups.size()) << "the windows did not combine";
+}
+
+TEST(PeOctomap, CombinedUpdatesEqualTheirRuns) {
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const auto all = omu::ref::ray_updates(omu::ref::load_scan_dat(dat), kRes, -1, -1, 0);
+  const int oct = busiest_octant(all);
+  std::vector<VoxelUpdate> ups;
+  for (const auto& u : all)
+    if (int(omu::child_index(u.key, 0)) == oct) ups.push_back(u);
+  ups.resize(std::min<size_t>(ups.size(), 400000));
+  run_combined(ups, oct, 4096, "scan.dat 0.2 m octant " + std::to_string(oct) + ", first 400 k");
+}
+
+TEST(PeOctomap, CombinedSaturatingRunsAndCascades) {
+  // Long runs into both clamps (constant functions, L = H) and whole blocks driven to a clamp
+  // (prunes), combined over windows of every size from 1 to the whole stream.
+  std::vector<VoxelUpdate> ups;
+  std::mt19937_64 rng(omu::tb::seed(77));
+  for (int run = 0; run < 12; ++run)
+    for (int i = 0; i < 25; ++i)
+      for (uint16_t v = 0; v < 64; ++v)
+        ups.push_back({octant_key(3, 0x100 + (v & 3), 0x200 + ((v >> 2) & 3), 0x300 + (v >> 4)),
+                       (run % 2 == 0) == (rng() % 9 != 0)});
+  // Windows of 1 and 7 hold no voxel twice (64 voxels in turn): one combined update each.
+  for (size_t window : {size_t(1), size_t(7), size_t(640), ups.size()})
+    run_combined(ups, 3, window, "saturating blocks, window " + std::to_string(window), window >= 64);
 }
 
 TEST(PeOctomap, Real7ScenesTwoFrames) {

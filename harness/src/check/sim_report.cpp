@@ -64,6 +64,10 @@ std::string format_text(const SimReport& r) {
   line("cycles", fmt::format("{} (simulated, CYCLES register)", r.cycles));
   line("cycles/update", fmt::format("{:.3f}", r.cycles_per_update));
   line("PE busy %", join(r.pe_busy, "{:.1f}"));
+  line("PE cycles/update", fmt::format("{:.3f} (per PE: {})", r.pe_cycles_per_update,
+                                       join(r.pe_cycles_per_update_per_pe, "{:.2f}")));
+  line("bank words/update", fmt::format("{:.2f} read, {:.2f} written", r.bank_rd_words_per_update,
+                                        r.bank_wr_words_per_update));
   const std::string t = r.time_s >= 1.0    ? fmt::format("{:.3f} s", r.time_s)
                         : r.time_s >= 1e-3 ? fmt::format("{:.3f} ms", r.time_s * 1e3)
                                            : fmt::format("{:.3f} us", r.time_s * 1e6);
@@ -169,6 +173,12 @@ std::string format_json(const SimReport& r) {
   j["pe_expands"] = r.pe_expands;
   j["pe_refused"] = r.pe_refused;
   j["pe_stall"] = r.pe_stall;
+  j["pe_cycles_per_update"] = num(r.pe_cycles_per_update);
+  j["pe_cycles_per_update_per_pe"] = nums(r.pe_cycles_per_update_per_pe);
+  j["pe_rd_words"] = r.pe_rd_words;
+  j["pe_wr_words"] = r.pe_wr_words;
+  j["bank_rd_words_per_update"] = num(r.bank_rd_words_per_update);
+  j["bank_wr_words_per_update"] = num(r.bank_wr_words_per_update);
   j["rows_used"] = r.rows_used;
   j["rows_now"] = r.rows_now;
   j["prunes"] = r.prunes;

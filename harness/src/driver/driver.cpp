@@ -218,6 +218,8 @@ HwCounters Driver::counters() {
     e.refused = rd64(r::pe_refused_lo(p), "PE_REFUSED");
     e.busy = rd64(r::pe_busy_lo(p), "PE_BUSY");
     e.stall = rd64(r::pe_stall_lo(p), "PE_STALL");
+    e.rd_words = rd64(r::pe_rd_words_lo(p), "PE_RD_WORDS");
+    e.wr_words = rd64(r::pe_wr_words_lo(p), "PE_WR_WORDS");
     e.rows_used = rd(r::pe_rows_used(p), "PE_ROWS_USED");
     e.rows_hwm = rd(r::pe_rows_hwm(p), "PE_ROWS_HWM");
   }

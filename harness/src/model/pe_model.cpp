@@ -3,7 +3,9 @@
 //
 // Bit-exact model of rtl/pe/omu_pe.sv. The structure follows the RTL's walk: down (one row
 // per level), allocate (one row per level below the terminal node), up (one word per
-// level, stopping at the first unchanged ancestor). Keep the two in step.
+// level, stopping at the first unchanged ancestor). Keep the two in step. The RTL's path
+// cache changes when words reach the banks, not which words: the model writes through and
+// keeps only the cache's row tags and dirty bits, for the bank traffic counters.
 #include "omu/model/pe_model.h"
 
 #include <algorithm>
@@ -70,7 +72,46 @@ uint32_t PeModel::alloc_row() {
   return next_unused_++;
 }
 
+void PeModel::cache_write_back(unsigned s) const {
+  Slot& sl = slot_[s];
+  if (!sl.valid || sl.dirty == 0) return;
+  cnt_.wr_words += static_cast<uint64_t>(__builtin_popcount(sl.dirty));
+  sl.dirty = 0;
+}
+
+// The RTL's walk (omu_pe StWalk): level d + 1 comes from slot d when the slot holds the row
+// W_d points to; otherwise the slot's dirty words are written back and the row is read.
+void PeModel::cache_walk(const Key& k) const {
+  uint64_t w = root_valid_ ? mem_[0][0] : 0;
+  bool exists = root_valid_;
+  for (int d = 1; d < kTreeDepth; ++d) {
+    if (!exists || word_tags(w) == 0) return;  // terminal
+    const uint32_t row = word_ptr(w);
+    Slot& sl = slot_[d];
+    if (!sl.valid || sl.row != row) {
+      cache_write_back(static_cast<unsigned>(d));
+      sl.valid = true;
+      sl.row = row;
+      sl.dirty = 0;
+      cnt_.rd_words += kNumBanks;
+    }
+    const unsigned bank = bank_of(k, d + 1);
+    exists = tag_of(word_tags(w), bank) != kTagUnknown;
+    w = mem_[bank][row];
+  }
+}
+
+void PeModel::cache_dirty(int depth, const Key& k) {
+  slot_[depth - 1].dirty = static_cast<uint8_t>(slot_[depth - 1].dirty | (1u << bank_of(k, depth)));
+}
+
+void PeModel::read_access(unsigned row, unsigned bank) {
+  for (unsigned s = 1; s < kTreeDepth; ++s) cache_write_back(s);
+  if ((row != 0 || bank != 0) && row < rows_) ++cnt_.rd_words;
+}
+
 void PeModel::clear() {
+  for (auto& sl : slot_) sl = Slot{};
   for (const uint32_t r : stack_) free_[r] = 0;
   stack_.clear();
   next_unused_ = 1;
@@ -79,9 +120,24 @@ void PeModel::clear() {
 }
 
 UpdateResult PeModel::update(const Key& k, bool hit, const PeParams& p) {
+  return apply(k, hit ? p.hit : p.miss, p.clamp_min, p.clamp_max, false, p.occ_thres);
+}
+
+UpdateResult PeModel::update_clamped(const Key& k, int32_t d, int16_t lo, int16_t hi, const PeParams& p) {
+  if (lo > hi) throw std::invalid_argument("PeModel::update_clamped: lo > hi");
+  if (d < -65536 || d > 65535) throw std::invalid_argument("PeModel::update_clamped: d outside 17 bits");
+  return apply(k, d, lo, hi, true, p.occ_thres);
+}
+
+UpdateResult PeModel::apply(const Key& k, int32_t delta, int16_t cmin, int16_t cmax, bool combined,
+                            int16_t occ_thres) {
   ++cnt_.updates;
-  const int16_t delta = hit ? p.hit : p.miss;
+  auto clamp_add = [&](int32_t v) {
+    const int32_t s = v + delta;
+    return static_cast<int16_t>(s < cmin ? cmin : s > cmax ? cmax : s);
+  };
   Level path[kTreeDepth + 2];
+  cache_walk(k);
 
   // Walk down.
   int d = 1;
@@ -109,7 +165,9 @@ UpdateResult PeModel::update(const Key& k, bool hit, const PeParams& p) {
   }
 
   const int16_t lo = word_lo(w);
-  if (exists && ((delta >= 0 && lo >= p.clamp_max) || (delta <= 0 && lo <= p.clamp_min))) {
+  const bool noop = combined ? clamp_add(lo) == lo
+                             : (delta >= 0 && lo >= cmax) || (delta <= 0 && lo <= cmin);  // OctoMap's abort
+  if (exists && noop) {
     ++cnt_.noops;
     return UpdateResult::kNoop;
   }
@@ -129,8 +187,11 @@ UpdateResult PeModel::update(const Key& k, bool hit, const PeParams& p) {
     const uint32_t row = alloc_row();
     path[a + 1].row = row;
     path[a + 1].fresh = true;
+    cache_write_back(static_cast<unsigned>(a));  // slot a holds the rows of level a + 1
+    slot_[a] = Slot{true, row, 0xff};
+    if (a >= 2) cache_dirty(a, k);
     std::fill(std::begin(path[a + 1].vals), std::end(path[a + 1].vals), expand ? tlo : int16_t(0));
-    path[a].word = make_word(row, expand ? all_tags(leaf_tag(tlo, p.occ_thres)) : 0,
+    path[a].word = make_word(row, expand ? all_tags(leaf_tag(tlo, occ_thres)) : 0,
                              expand ? tlo : 0);
     path[a + 1].word = make_word(0, 0, expand ? tlo : 0);
     if (expand) ++cnt_.expands;
@@ -145,12 +206,10 @@ UpdateResult PeModel::update(const Key& k, bool hit, const PeParams& p) {
     uint64_t nw;
     bool prune = false;
     if (j == kTreeDepth) {
-      const int32_t sum = int32_t(word_lo(old)) + delta;
-      const int32_t c = sum < p.clamp_min ? p.clamp_min : sum > p.clamp_max ? p.clamp_max : sum;
-      nw = make_word(0, 0, static_cast<int16_t>(c));
+      nw = make_word(0, 0, clamp_add(word_lo(old)));
     } else {
       const unsigned idx = child_index(k, j);
-      const uint8_t ctag = child_tags != 0 ? kTagInner : leaf_tag(child_lo, p.occ_thres);
+      const uint8_t ctag = child_tags != 0 ? kTagInner : leaf_tag(child_lo, occ_thres);
       uint16_t tags = word_tags(old);
       tags = static_cast<uint16_t>((tags & ~(3u << (2 * idx))) | (unsigned(ctag) << (2 * idx)));
       int16_t vals[kNumBanks];
@@ -181,10 +240,12 @@ UpdateResult PeModel::update(const Key& k, bool hit, const PeParams& p) {
           mem_[i][row] = fill;
       }
       if (j == 1) root_valid_ = true;
+      if (j >= 2) cache_dirty(j, k);
     }
     if (prune) {
       stack_.push_back(path[j + 1].row);
       free_[path[j + 1].row] = 1;
+      slot_[j] = Slot{};  // the RTL drops the freed row from its cache unwritten
       ++cnt_.prunes;
     }
     child_tags = word_tags(nw);
@@ -195,6 +256,7 @@ UpdateResult PeModel::update(const Key& k, bool hit, const PeParams& p) {
 }
 
 QueryResult PeModel::query(const Key& k, const PeParams& p) const {
+  cache_walk(k);
   QueryResult r;
   uint32_t row = 0;
   uint64_t par = 0;

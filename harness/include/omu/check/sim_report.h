@@ -46,6 +46,13 @@ struct SimReport {
   double cycles_per_update = 0;   // cycles / voxel_updates
   std::vector<double> pe_busy;    // per PE: PE_BUSY / cycles, percent
   std::vector<uint64_t> pe_updates, pe_noops, pe_prunes, pe_expands, pe_refused, pe_stall;
+  // PE cycles per update: all PEs' busy cycles (PE_BUSY) / all updates the PEs executed
+  // (PE_UPDATES); per PE the same ratio (0 for a PE without updates).
+  double pe_cycles_per_update = 0;
+  std::vector<double> pe_cycles_per_update_per_pe;
+  // Bank traffic of the PEs' path caches (PE_RD_WORDS, PE_WR_WORDS), per PE and per update.
+  std::vector<uint64_t> pe_rd_words, pe_wr_words;
+  double bank_rd_words_per_update = 0, bank_wr_words_per_update = 0;
   std::vector<uint64_t> rows_used;  // per PE: PE_ROWS_HWM (rows the map needed)
   std::vector<uint64_t> rows_now;   // per PE: PE_ROWS_USED at the end
   uint64_t prunes = 0, expands = 0, noops = 0, refused = 0;

@@ -52,6 +52,7 @@ struct MapConfig {
 
 struct PeHwCounters {
   uint64_t updates = 0, noops = 0, prunes = 0, expands = 0, refused = 0, busy = 0, stall = 0;
+  uint64_t rd_words = 0, wr_words = 0;  // PE_RD_WORDS, PE_WR_WORDS: bank traffic
   uint32_t rows_used = 0, rows_hwm = 0;
 };
 

@@ -66,6 +66,11 @@ struct PeCounters {
   uint64_t expands = 0;   // pruned nodes expanded
   uint64_t refused = 0;   // updates refused because no row was free (overflow events)
   uint64_t queries = 0;
+  // Bank traffic of the RTL's path cache (rtl/pe/omu_pe.sv): words read (8 per row read into
+  // the cache, 1 per OpRead of the banks) and written (the dirty words of a row leaving the
+  // cache or flushed before an OpRead).
+  uint64_t rd_words = 0;
+  uint64_t wr_words = 0;
 };
 
 struct QueryResult {
@@ -84,7 +89,14 @@ class PeModel {
   explicit PeModel(unsigned rows);
 
   UpdateResult update(const Key& k, bool hit, const PeParams& p);
+  // The combined clamped add (omu_pe's req_comb_i; ../shared/spec/exact-reordering.md, B):
+  // value := min(hi, max(lo, (value or 0) + d)), lo <= hi; p gives the threshold of the tags.
+  // A no-op (nothing written) when the voxel is known and its value would not change.
+  UpdateResult update_clamped(const Key& k, int32_t d, int16_t lo, int16_t hi, const PeParams& p);
   QueryResult query(const Key& k, const PeParams& p) const;
+  // OpRead of (row, bank): the RTL flushes its path cache first (bank traffic); the word is
+  // word(row, bank) for a live row, root_word() for row 0 bank 0.
+  void read_access(unsigned row, unsigned bank);
   void clear();            // OpClear: empty map, allocator reset, sticky overflow cleared
   void clear_overflow() { overflow_ = false; }
 
@@ -104,6 +116,21 @@ class PeModel {
 
  private:
   uint32_t alloc_row();
+  UpdateResult apply(const Key& k, int32_t delta, int16_t cmin, int16_t cmax, bool combined,
+                     int16_t occ_thres);
+
+  // The RTL's path cache, for its bank traffic: slot s (1..15) holds one row of tree level
+  // s + 1 with a dirty bit per word (the words themselves are mem_'s: the model writes
+  // through). The map does not depend on it; it is mutable because a query moves it.
+  struct Slot {
+    bool valid = false;
+    uint32_t row = 0;
+    uint8_t dirty = 0;
+  };
+  void cache_walk(const Key& k) const;      // the walk down: hits, write-backs, row reads
+  void cache_write_back(unsigned s) const;  // the dirty words of slot s to the banks
+  void cache_dirty(int depth, const Key& k);  // W_depth was written (depth >= 2)
+  mutable Slot slot_[kTreeDepth];
 
   unsigned rows_;
   std::vector<uint64_t> mem_[kNumBanks];
@@ -112,7 +139,7 @@ class PeModel {
   unsigned next_unused_ = 1;  // row 0 holds the PE root word (bank 0)
   bool root_valid_ = false;
   bool overflow_ = false;
-  PeCounters cnt_;
+  mutable PeCounters cnt_;
 };
 
 // A read-only view of a PE memory image (from the model or read back from the RTL), walked
