@@ -12,7 +12,7 @@
 --scope is the hierarchical name of the PE: TOP.omu_top.u_core.gen_pe[N].u_pe in omu_top traces
 (omu-sim, test_top), TOP.omu_core.gen_pe[N].u_pe in test_core, TOP.omu_pe in test_pe.
 Signal names are those Verilator writes with --trace-structs (struct fields are separate
-signals: w_cur.lo, w_cur.tags, w_cur.ptr). The test OmuSim.WaveViews checks every name against
+signals: req_i.key.x, rsp_o.lo). The test OmuSim.WaveViews checks every name against
 a real omu-sim trace and that the committed files are what this script writes.
 """
 import argparse
@@ -22,7 +22,7 @@ import sys
 HEX, BIN, DEC, SDEC, COMMENT = "@22", "@28", "@24", "@424", "@200"
 
 # Encodings the views refer to (docs/pe.md).
-STATES = "state_q: 0 Idle  1 Down  2 Alloc  3 Up  4 ReadWait  5 Rsp"
+STATES = "state_q: 0 Walk  1 Alloc  2 Up  3 ReadWait  4 Rsp"
 TAGS = "tags: 2 bits per child, child i at [2i+1:2i]: 0 unknown  1 free  2 occupied  3 inner"
 LOGODDS = "log-odds: s3.12 fixed point, signed decimal / 4096 (e000 = -8192 = -2.0)"
 
@@ -35,11 +35,12 @@ def pe_view(scope):
         (BIN, "TOP.clk_i"),
         (BIN, s + "rst_ni"),
         (DEC, s + "state_q[2:0]"),
-        (DEC, s + "depth_q[4:0]"),
-        (DEC, s + "dterm_q[4:0]"),
+        (DEC, s + "lvl_q[3:0]"),
+        (DEC, s + "tidx_q[3:0]"),
         (BIN, s + "expand_q"),
         (BIN, s + "noop"),
-        ("-request (op 0 update, 1 query, 2 read, 3 clear) and response", None),
+        (BIN, s + "refuse"),
+        ("-request (op 0 update, 1 query, 2 read, 3 clear), the request queue's head, response", None),
         (BIN, s + "req_valid_i"),
         (BIN, s + "req_ready_o"),
         (DEC, s + "req_i.op[1:0]"),
@@ -47,35 +48,46 @@ def pe_view(scope):
         (HEX, s + "req_i.key.x[15:0]"),
         (HEX, s + "req_i.key.y[15:0]"),
         (HEX, s + "req_i.key.z[15:0]"),
-        (HEX, s + "key_q.x[15:0]"),
-        (HEX, s + "key_q.y[15:0]"),
-        (HEX, s + "key_q.z[15:0]"),
-        (SDEC, s + "delta_q[15:0]"),
+        (BIN, s + "q_valid"),
+        (BIN, s + "q_pop"),
+        (DEC, s + "h_op[1:0]"),
+        (HEX, s + "hk[47:0]"),
+        (SDEC, s + "h_delta[16:0]"),
         (BIN, s + "rsp_valid_o"),
         (BIN, s + "rsp_ready_i"),
         (DEC, s + "rsp_o.status[1:0]"),
         (DEC, s + "rsp_o.depth[4:0]"),
         (SDEC, s + "rsp_o.lo[15:0]"),
-        ("-bank accesses: one row address for all 8 banks", None),
+        ("-the walk through the path cache: level index l = depth - 1, one bit per level", None),
+        (BIN, s + "walk_on"),
+        (HEX, s + "slot_v_q[15:0]"),
+        (HEX, s + "wreach[15:0]"),
+        (HEX, s + "wterm[15:0]"),
+        (HEX, s + "wmiss[15:0]"),
+        (DEC, s + "t_idx[3:0]"),
+        (BIN, s + "t_ex"),
+        (SDEC, s + "t_lo[15:0]"),
+        (DEC, s + "m_idx[3:0]"),
+        (DEC, s + "m_ptr[13:0]"),
+        (SDEC, s + "leaf_lo[15:0]"),
+        ("-bank accesses: one row address for all 8 banks; a fill is the read data of slot fill_idx_q", None),
         (HEX, s + "bank_req[7:0]"),
         (HEX, s + "bank_we[7:0]"),
         (DEC, s + "bank_addr[13:0]"),
-        (DEC, s + "bank_cur[2:0]"),
-        (DEC, s + "bank_child[2:0]"),
-        ("-the node on the path (walk down): " + TAGS, None),
-        (DEC, s + "w_cur.ptr[31:0]"),
-        (HEX, s + "w_cur.tags[15:0]"),
-        (SDEC, s + "w_cur.lo[15:0]"),
-        (BIN, s + "w_exists"),
-        (HEX, s + "rd_vals[127:0]"),
-        ("-walk up: old and new word of the level, prune decision; " + LOGODDS, None),
-        (DEC, s + "up_old.ptr[31:0]"),
-        (HEX, s + "up_old.tags[15:0]"),
-        (SDEC, s + "up_old.lo[15:0]"),
-        (DEC, s + "up_new.ptr[31:0]"),
-        (HEX, s + "up_new.tags[15:0]"),
-        (SDEC, s + "up_new.lo[15:0]"),
-        (HEX, s + "up_vals[127:0]"),
+        (BIN, s + "fill_q"),
+        (DEC, s + "fill_idx_q[3:0]"),
+        (DEC, s + "fill_row_q[13:0]"),
+        ("-slot writes: port 1 (a fill, a new row, a prune's invalidation), port 2 (a word, a write-back)", None),
+        (BIN, s + "p1_we"),
+        (DEC, s + "p1_idx[3:0]"),
+        (BIN, s + "p1_v"),
+        (BIN, s + "p2_we"),
+        (DEC, s + "p2_idx[3:0]"),
+        (HEX, s + "p2_dirty[7:0]"),
+        ("-walk up: old and new word of the level {ptr, tags, lo}, prune decision; " + TAGS + "; " + LOGODDS, None),
+        (HEX, s + "up_old[45:0]"),
+        (HEX, s + "up_new[45:0]"),
+        (HEX, s + "up_tags[15:0]"),
         (BIN, s + "up_all_leaf"),
         (BIN, s + "up_all_eq"),
         (BIN, s + "up_prune"),

@@ -14,8 +14,14 @@
 #      test_top_gls (not in `make` or ctest: the omu_top netlist takes Yosys ~10 minutes):
 #      `make gls-top`.
 
-set(OMU_GLS_PLANT "up_max[3]" CACHE STRING
+set(OMU_GLS_PLANT "stk_pop" CACHE STRING
     "The net whose driving gate the planted netlist complements (scripts/gls_netlist.sh --plant)")
+# The default of the uncached PE, gone with its rewrite: a build directory configured before it
+# still has it in its cache.
+if(OMU_GLS_PLANT STREQUAL "path_word_val[16]")
+  set(OMU_GLS_PLANT "stk_pop" CACHE STRING
+      "The net whose driving gate the planted netlist complements (scripts/gls_netlist.sh --plant)" FORCE)
+endif()
 set(OMU_GLS_WINDOW 40000 CACHE STRING
     "Updates of the real-scan window of PeGls.RealScanStreamMatchesRtlAndModel (CI budget; env OMU_GLS_WINDOW overrides)")
 

@@ -221,6 +221,33 @@ TEST(PeOctomap, RealScanDat) {
   run_real(scans, -1, 0, "scan.dat 0.2 m");
 }
 
+// Scan semantics' update stream, the other shape a PE sees: every distinct voxel of a scan once
+// (a hit if an endpoint is in it, else a miss: insertPointCloud's rule), in Morton order
+// (z-order of the key bits, as a sorting stage would send it). One scan, so one update per voxel.
+TEST(PeOctomap, RealScanDatDistinctMortonOrder) {
+  OMU_REQUIRE_DATA(dat, omu::tb::DataSet::kRepo, "scan.dat.bz2");
+  const auto all = omu::ref::ray_updates(omu::ref::load_scan_dat(dat), kRes, -1, -1, 0);
+  const int oct = busiest_octant(all);
+  std::unordered_map<uint64_t, bool> hit;
+  for (const auto& u : all)
+    if (int(omu::child_index(u.key, 0)) == oct) hit[pack(u.key)] |= u.hit;
+  auto morton = [](const Key& k) {
+    uint64_t m = 0;
+    for (int b = 15; b >= 0; --b)
+      m = (m << 3) | (uint64_t((k.z >> b) & 1) << 2) | (uint64_t((k.y >> b) & 1) << 1) | uint64_t((k.x >> b) & 1);
+    return m;
+  };
+  std::vector<std::pair<uint64_t, VoxelUpdate>> sorted;
+  for (const auto& [pk, h] : hit) {
+    const Key k{uint16_t(pk & 0xffff), uint16_t((pk >> 16) & 0xffff), uint16_t(pk >> 32)};
+    sorted.push_back({morton(k), VoxelUpdate{k, h}});
+  }
+  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<VoxelUpdate> ups;
+  for (const auto& e : sorted) ups.push_back(e.second);
+  expect_agreement(run_and_compare(ups, oct, "scan.dat 0.2 m distinct voxels, Morton order, octant " + std::to_string(oct)));
+}
+
 TEST(PeOctomap, Real3dtkFirstScan) {
   OMU_REQUIRE_DATA(p, omu::tb::DataSet::kShared, "3dtk_dat/3dtk_dat_3scans_registered.graph");
   // The whole scan needs more than 16384 rows in its busiest octant (19,697: docs/integration.md,
