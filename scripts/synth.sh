@@ -34,7 +34,8 @@
 #         OUTDIR/all_parse.*, OUTDIR/source_check.txt, OUTDIR/summary.txt (also printed).
 # Environment: YOSYS (default yosys), PYTHON (python3), SYNTH_FLOWS (flows of a bare TOP,
 #              "mem generic"), SYNTH_TIMEOUT (seconds per Yosys run, 1800), SYNTH_MEM_MB
-#              (virtual memory limit per run, 4096), SYNTH_JOBS (Yosys runs in parallel,
+#              (virtual memory limit per run, 8192: the generic flow of omu_top with the PEs'
+#              path caches needs more than 4096 when it flattens), SYNTH_JOBS (Yosys runs in parallel,
 #              default nproc), SYNTH_XILINX_PARAMS ("Rows=2048": chparam of the top in the
 #              xilinx flow, NAME=VALUE,...), SYNTH_XILINX_PART (xc7a200t; "" = no fit check),
 #              MAX_FLOP_MEM_ROWS (256).
@@ -47,7 +48,7 @@ usage() { echo "usage: $0 OUTDIR TOP[:FLOW[,FLOW...]]..." >&2; exit 2; }
 YOSYS=${YOSYS:-yosys}
 PYTHON=${PYTHON:-python3}
 SYNTH_TIMEOUT=${SYNTH_TIMEOUT:-1800}
-SYNTH_MEM_MB=${SYNTH_MEM_MB:-4096}
+SYNTH_MEM_MB=${SYNTH_MEM_MB:-8192}
 SYNTH_FLOWS=${SYNTH_FLOWS:-"mem generic"}
 SYNTH_JOBS=${SYNTH_JOBS:-$(nproc 2>/dev/null || echo 1)}
 SYNTH_XILINX_PARAMS=${SYNTH_XILINX_PARAMS-"Rows=2048"}

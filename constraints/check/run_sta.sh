@@ -9,7 +9,8 @@
 # with Yosys, and runs OpenSTA (Debian package opensta, in make deps) with the SDC. Exit 1
 # unless:
 #   - the SDC reads without error against omu_top's ports;
-#   - check_setup finds no unclocked or unconstrained path except the two constant outputs;
+#   - check_setup finds no unclocked or unconstrained path except the two constant outputs and
+#     the constant-0 bits of the PEs' bank write data (a node word's pointer above log2(Rows));
 #   - no path starts at rst_ni (the false path of A3);
 #   - if a flip-flop has its asynchronous reset/set pin driven by logic rather than by the
 #     rst_ni port (counted by Yosys, unit_netlist.py), STA reports recovery and removal
@@ -102,7 +103,17 @@ err() { echo "run_sta: $*"; rc=1; }
 [ "${sta_rc:-0}" = 0 ] || err "OpenSTA exited with status $sta_rc"
 grep -q "^Error" "$WORK/sta.log" && err "OpenSTA errors: $(grep '^Error' "$WORK/sta.log" | head -3)"
 setup=$(sed -n '/^=== check_setup/,/^=== paths from rst_ni/p' "$WORK/sta.log" | sed '1d;$d')
-unexpected=$(echo "$setup" | grep -v -E '^Warning: There are 2 unconstrained endpoints\.$|^  s_axil_(b|r)resp\[0\]$' | grep -v '^$' || true)
+# The PEs' bank write data above the pointer width is constant 0 (omu_pe keeps log2(Rows)
+# pointer bits): unconstrained endpoints wdata_i[63:32+log2(Rows)] of every bank macro,
+# accepted with the count that goes with them, the same bits in each of the 64 banks.
+ptr_re='^  u_core\.gen_pe\[[0-9]+\]\.u_pe\.gen_bank\[[0-9]+\]\.u_bank\.u_macro/wdata_i\[(3[2-9]|[4-5][0-9]|6[0-3])\]$'
+ptr_const=$(echo "$setup" | grep -c -E "$ptr_re" || true)
+want=$((2 + ptr_const))
+unexpected=$(echo "$setup" | grep -v -E "^Warning: There are $want unconstrained endpoints\.\$" |
+  grep -v -E '^  s_axil_(b|r)resp\[0\]$' | grep -v -E "$ptr_re" | grep -v '^$' || true)
+[ $((ptr_const % 64)) = 0 ] || err "check_setup: $ptr_const constant pointer bits, not the same in every bank"
+[ "$ptr_const" = 0 ] || echo "$setup" | grep -q -E 'u_macro/wdata_i\[63\]$' ||
+  err "check_setup: constant pointer bits not at the top"
 [ -z "$unexpected" ] || err "check_setup: $unexpected"
 sed -n '/^=== paths from rst_ni/,/^===/p' "$WORK/sta.log" | grep -q "No paths found" || err "paths start at rst_ni"
 recovery=$(sed -n '/^=== worst recovery/,/^=== worst setup/p' "$WORK/sta.log")

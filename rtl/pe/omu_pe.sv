@@ -186,9 +186,12 @@ module omu_pe #(
     end
   end
 
+  // The parameters (delta, clamps, threshold: the low 4 x 16 + 1 bits) come from the
+  // configuration inputs, which may change while a request waits: sampled at the transfer.
   omu_fifo #(
     .Depth(2),
-    .Width(QW)
+    .Width(QW),
+    .HoldLsb(4 * LW + 1)
   ) u_queue (
     .clk_i,
     .rst_ni,
@@ -925,7 +928,9 @@ module omu_pe #(
 `endif
   `OMU_ASSERT_INIT(RowsRange_A, Rows >= 2 && Rows <= (1 << 30))
   `OMU_ASSERT(ReqStable_A, req_valid_i && !req_ready_o && !clr_i |=>
-                           req_valid_i && $stable(req_i))
+                           req_valid_i && $stable(req_i) && $stable(req_comb_i))
+  `OMU_ASSERT(ReqCombStable_A, req_valid_i && !req_ready_o && !clr_i && req_comb_i |=>
+                               $stable({req_d_i, req_l_i, req_h_i}))
   `OMU_ASSERT(RspStable_A, rsp_valid_o && !rsp_ready_i && !clr_i |=>
                            rsp_valid_o && $stable(rsp_o))
   `OMU_ASSERT(CombBoundsOrdered_A, req_valid_i && req_comb_i && req_i.op == omu_pkg::OpUpdate |->

@@ -41,6 +41,10 @@ module omu_fifo #(
   // 1: the source may withdraw in_valid_i before in_ready_o (InHold_A is off); the FIFO's own
   // behaviour does not depend on it.
   parameter bit InMayWithdraw = 1'b0,
+  // Bits of in_data_i below HoldLsb may change while a write waits (what is written is their
+  // value at the transfer): the PE's request queue samples the configuration inputs with each
+  // request. 0: all of in_data_i must hold. The FIFO's own behaviour does not depend on it.
+  parameter int unsigned HoldLsb = 0,
   localparam int unsigned CountW = $clog2(Depth + 1)
 ) (
   input  logic              clk_i,
@@ -148,6 +152,8 @@ module omu_fifo #(
   // Write side: the source holds valid and data while stalled (protocol of the upstream),
   // unless it may withdraw a request; then valid and data still hold while valid stays high.
   `OMU_ASSERT(InHold_A, in_valid_i && !in_ready_o && !clr_i |=>
-                        (in_valid_i || InMayWithdraw) && (!in_valid_i || $stable(in_data_i)))
+                        (in_valid_i || InMayWithdraw) &&
+                        (!in_valid_i || $stable(in_data_i[Width-1:HoldLsb])))
+  `OMU_ASSERT_INIT(HoldLsbRange_A, HoldLsb < Width)
 
 endmodule : omu_fifo

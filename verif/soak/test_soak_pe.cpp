@@ -80,17 +80,24 @@ class SoakPe {
       const omu::ref::VoxelUpdate u = stream_->next();
       const omu::PeCounters before = pe_->model().counters();
       const omu::UpdateResult r = pe_->update(u.key, u.hit);
-      // Accepted now: the PE finished the previous update, whose counts are final.
-      if (dut_->cnt_updates_o != before.updates + 1 || dut_->cnt_noops_o != before.noops ||
-          dut_->cnt_prunes_o != before.prunes || dut_->cnt_expands_o != before.expands ||
-          dut_->cnt_refused_o != before.refused)
+      // Accepted now: the PE's 2-entry request queue had room, so the update before the
+      // previous one is finished and the previous one may be in progress: every count lies
+      // between the model's after the one before the previous (floor_) and after the previous.
+      auto within = [](uint64_t rtl, uint64_t lo, uint64_t hi) { return lo <= rtl && rtl <= hi; };
+      if (dut_->cnt_updates_o != before.updates + 1 || !within(dut_->cnt_noops_o, floor_.noops, before.noops) ||
+          !within(dut_->cnt_prunes_o, floor_.prunes, before.prunes) ||
+          !within(dut_->cnt_expands_o, floor_.expands, before.expands) ||
+          !within(dut_->cnt_refused_o, floor_.refused, before.refused))
         return fail(i, "counters after the previous update: rtl updates/noops/prunes/expands/refused " +
                            std::to_string(dut_->cnt_updates_o) + "/" + std::to_string(dut_->cnt_noops_o) + "/" +
                            std::to_string(dut_->cnt_prunes_o) + "/" + std::to_string(dut_->cnt_expands_o) + "/" +
                            std::to_string(dut_->cnt_refused_o) + ", model " + std::to_string(before.updates + 1) +
                            "/" + std::to_string(before.noops) + "/" + std::to_string(before.prunes) + "/" +
-                           std::to_string(before.expands) + "/" + std::to_string(before.refused) +
-                           " (previous update " + last_ + ")");
+                           std::to_string(before.expands) + "/" + std::to_string(before.refused) + " (at least " +
+                           std::to_string(floor_.noops) + "/" + std::to_string(floor_.prunes) + "/" +
+                           std::to_string(floor_.expands) + "/" + std::to_string(floor_.refused) +
+                           "; previous update " + last_ + ")");
+      floor_ = before;
       last_ = omu::ref::to_string(u.key) + (u.hit ? " hit" : " miss");
       if (r != omu::UpdateResult::kRefused) ref_->apply(u);
       if ((i & 4095) == 4095) pe_->accepts().clear();
@@ -175,6 +182,7 @@ class SoakPe {
   std::optional<omu::ref::Reference> ref_;
   std::optional<omu::soak::Stream> stream_;
   std::string last_ = "none";
+  omu::PeCounters floor_;  // the model's counts after the update before the previous one
 };
 
 TEST(SoakPe, UpdatesAgainstModelAndOctomap) {
