@@ -160,6 +160,18 @@ module omu_pe #(
     to_word = {32'(s[SW-1:32]), s[31:0]};
   endfunction
 
+  // Word i of a row: an AND-OR select (a variable part-select would be a shifter, and Yosys
+  // builds its index with a multiplier).
+  function automatic sword_t row_word(srow_t r, logic [2:0] i);
+    row_word = '0;
+    for (int unsigned b = 0; b < NB; b++) row_word = row_word | ({SW{i == 3'(b)}} & r[b*SW +: SW]);
+  endfunction
+
+  function automatic logic [Levels-1:0] onehot16(logic [3:0] i);
+    onehot16 = '0;
+    for (int unsigned l = 0; l < Levels; l++) onehot16[l] = (i == 4'(l));
+  endfunction
+
   function automatic logic [3:0] popcount8(logic [NB-1:0] v);
     popcount8 = '0;
     for (int unsigned i = 0; i < NB; i++) popcount8 = popcount8 + 4'(v[i]);
@@ -242,19 +254,37 @@ module omu_pe #(
   logic [CntW-1:0]    cnt_busy_q, cnt_rd_q, cnt_wr_q;
   logic               inc_noop, inc_prune, inc_expand, inc_refused;
 
-  // Path cache (index s = level - 1; slot 0 is unused: the PE root is root_word_q)
+  // Path cache (index s = level - 1; slot 0 is unused: the PE root is root_word_q). Every
+  // access uses constant slot and bank indices, and selects by one-hot AND-OR trees: the cache
+  // is flip-flops with a two-input multiplexer per bit, not a memory with read ports (a
+  // variable index would make Yosys build a read port, a mux tree over all slots, per use).
   logic [Levels-1:0]  slot_v_q;            // slot holds a row
   logic [RowW-1:0]    slot_row_q [Levels]; // its row number
   srow_t              slot_w_q [Levels];   // its 8 words
   logic [NB-1:0]      slot_d_q [Levels];   // dirty words
+  logic [Levels-1:0]  slot_dany;           // valid with a dirty word
   logic               slot_clear;          // OpClear: every slot invalid
-  // Two write ports per cycle; port 2 wins on the same slot. _we writes valid and dirty,
-  // _wdat the row number and the words.
-  logic               p1_we, p1_wdat, p1_v, p2_we, p2_wdat, p2_v;
-  logic [3:0]         p1_idx, p2_idx;
-  logic [RowW-1:0]    p1_row, p2_row;
-  srow_t              p1_words, p2_words;
-  logic [NB-1:0]      p1_dirty, p2_dirty;
+  srow_t              slot_r [Levels];     // the words as read: in the leaf slot (depth-16
+                                           // nodes, never with children) log-odds only, so
+                                           // its pointer and tag flip-flops are removed
+  // Row port: a whole row into slot p1_idx (a fill or a new row; p1_wdat) or a change of its
+  // valid and dirty bits only (an invalidation). Word port: one word into slot pw_idx, bank
+  // pw_bank, marked dirty; on its word it wins over the row port. Write-back: the dirty words
+  // of the slot wb_sel (one-hot) go to the banks and the slot is clean (the row port wins).
+  logic               p1_we, p1_wdat, p1_v;
+  logic [3:0]         p1_idx;
+  logic [RowW-1:0]    p1_row;
+  srow_t              p1_words;
+  logic [NB-1:0]      p1_dirty;
+  logic               pw_we;
+  logic [3:0]         pw_idx;
+  logic [2:0]         pw_bank;
+  sword_t             pw_word;
+  logic               wb_go;
+  logic [Levels-1:0]  wb_sel;
+  srow_t              wb_words;
+  logic [RowW-1:0]    wb_row;
+  logic [NB-1:0]      wb_dirty;
 
   // Banks
   logic [NB-1:0]      bank_req, bank_we;
@@ -282,13 +312,16 @@ module omu_pe #(
   // miss: that row is read next).
   // ---------------------------------------------------------------------------------------
   logic               walk_on;
-  sword_t             wv [Levels];
+  sword_t             wr [Levels];        // W_j(k) from the slots alone (any state)
+  sword_t             fill_word;          // W_j(k) of the row being filled, from the read data
+  sword_t             wv [Levels];        // W_j(k) of the walk (the fill bypassed in)
   logic [2:0]         wc [Levels];        // bank of W_j in its row
   logic [Levels-1:0]  wex, winn, whit, wreach, wterm, wmiss;
   logic [LW-1:0]      t_lo;               // the terminal's log-odds
   logic               t_ex;               // the terminal node exists
   logic [3:0]         t_idx, m_idx;       // terminal index; index of the inner node missed
   logic [RowW-1:0]    m_ptr;              // row to read
+  logic               m_dirty;            // the slot of the missed row holds a dirty row
   logic [4:0]         need_rows;
   logic [RowCntW:0]   avail_rows;
   logic               noop;
@@ -299,25 +332,40 @@ module omu_pe #(
   assign walk_on = st_walk_q && q_valid &&
                    (h_op == omu_pkg::OpUpdate || h_op == omu_pkg::OpQuery);
 
+  // The path words of the head's key in the slots: one 8-to-1 select per level, shared by the
+  // walk and the walk up (whose old word and child word they are).
   always_comb begin
     for (int unsigned l = 0; l < Levels; l++) begin
-      wv[l] = '0;
-      wc[l] = '0;
+      slot_r[l] = slot_w_q[l];
+      if (l == Levels - 1) begin
+        for (int unsigned b = 0; b < NB; b++) slot_r[l][b*SW + LW +: SW - LW] = '0;
+      end
     end
+    wr[0] = root_word_q;
+    wc[0] = '0;
+    for (int unsigned l = 1; l < Levels; l++) begin
+      wc[l] = key_child(hk, 4'(l));
+      wr[l] = row_word(slot_r[l], wc[l]);
+    end
+    fill_word = row_word(rd_row, key_child(hk, fill_idx_q));
+    for (int unsigned l = 0; l < Levels; l++) slot_dany[l] = slot_v_q[l] && (slot_d_q[l] != '0);
+  end
+
+  always_comb begin
+    for (int unsigned l = 0; l < Levels; l++) wv[l] = '0;
     wex = '0;  winn = '0;  whit = '0;  wreach = '0;  wterm = '0;  wmiss = '0;
-    t_lo = '0;  t_ex = 1'b0;  t_idx = '0;  m_idx = '0;  m_ptr = '0;
+    t_lo = '0;  t_ex = 1'b0;  t_idx = '0;  m_idx = '0;  m_ptr = '0;  m_dirty = 1'b0;
     need_rows = '0;  avail_rows = '0;  noop = 1'b0;  refuse = 1'b0;  leaf_lo = '0;  leaf_tags = 1'b0;
     if (walk_on) begin
       wv[0]   = root_word_q;
       wex[0]  = root_valid_q;
       whit[0] = 1'b1;
       for (int unsigned l = 1; l < Levels; l++) begin
-        wc[l] = key_child(hk, 4'(l));
         if (fill_q && fill_idx_q == 4'(l)) begin
-          wv[l]   = rd_row[wc[l]*SW +: SW];
+          wv[l]   = fill_word;
           whit[l] = (fill_row_q == wv[l-1][32 +: RowW]);
         end else begin
-          wv[l]   = slot_w_q[l][wc[l]*SW +: SW];
+          wv[l]   = wr[l];
           whit[l] = slot_v_q[l] && (slot_row_q[l] == wv[l-1][32 +: RowW]);
         end
         wex[l] = (wv[l-1][16 + 2*wc[l] +: 2] != omu_pkg::TagUnknown);
@@ -340,6 +388,7 @@ module omu_pe #(
         t_idx  = t_idx | ({4{wterm[l]}} & 4'(l));
         m_idx  = m_idx | ({4{wmiss[l]}} & 4'(l));
         m_ptr  = m_ptr | ({RowW{wmiss[l]}} & wv[l][32 +: RowW]);
+        if (l < Levels - 1) m_dirty = m_dirty | (wmiss[l] && slot_dany[l+1]);
         refuse = refuse | (wterm[l] && ((RowCntW+1)'(Levels - 1 - l) > avail_rows));
       end
       leaf_tags  = (wv[LeafIdx][31:16] != '0);
@@ -369,7 +418,8 @@ module omu_pe #(
   logic [2:0]         up_bank;        // bank of W_j in its row (slot j - 1)
   logic [2:0]         up_cbank;       // bank of W_{j+1} in the children row
   sword_t             up_old;
-  srow_t              up_row;         // children row
+  logic [NB*LW-1:0]   up_lo;          // log-odds of the children row (slot j)
+  logic [RowW-1:0]    up_crow;        // the children row's number
   logic [31:0]        up_child;       // {tags, lo} of W_{j+1}
   logic [1:0]         up_ctag;
   logic [15:0]        up_tags;
@@ -388,16 +438,27 @@ module omu_pe #(
   assign up_on = st_up_q;
 
   always_comb begin
-    up_bank = '0;  up_cbank = '0;  up_old = '0;  up_row = '0;  up_child = '0;  up_ctag = '0;
+    up_bank = '0;  up_cbank = '0;  up_old = '0;  up_lo = '0;  up_crow = '0;  up_child = '0;
+    up_ctag = '0;
     up_tags = '0;  up_all_leaf = 1'b0;  up_all_eq = 1'b0;  up_prune = 1'b0;  up_max = '0;
     up_new = '0;  up_early = 1'b0;  up_lo_same = 1'b0;  up_none_above = 1'b0;  up_one_equal = 1'b0;
     mx_v1 = '0;  mx_l1 = '0;  mx_v2 = '0;  mx_l2 = '0;  mx_v3 = '0;  mx_l3 = '0;
     if (up_on) begin
       up_bank  = (lvl_q == 4'd0) ? 3'd0 : key_child(hk, lvl_q);
       up_cbank = key_child(hk, 4'(lvl_q + 4'd1));
-      up_old   = (lvl_q == 4'd0) ? root_word_q : slot_w_q[lvl_q][up_bank*SW +: SW];
-      up_row   = slot_w_q[4'(lvl_q + 4'd1)];
-      up_child = up_row[up_cbank*SW +: 32];
+      // Old word and child word: the path words of levels j and j + 1 (wr); the children's
+      // log-odds from slot j. One-hot selects by the level.
+      for (int unsigned l = 0; l < Levels; l++) begin
+        up_old = up_old | ({SW{lvl_q == 4'(l)}} & wr[l]);
+        if (l >= 1) begin
+          up_child = up_child | ({32{lvl_q + 4'd1 == 4'(l)}} & wr[l][31:0]);
+          up_crow  = up_crow | ({RowW{lvl_q + 4'd1 == 4'(l)}} & slot_row_q[l]);
+          for (int unsigned i = 0; i < NB; i++) begin
+            up_lo[i*LW +: LW] = up_lo[i*LW +: LW] |
+                                ({LW{lvl_q + 4'd1 == 4'(l)}} & slot_r[l][i*SW +: LW]);
+          end
+        end
+      end
       up_ctag  = (up_child[31:16] != '0) ? omu_pkg::TagInner : leaf_tag(up_child[LW-1:0], h_thres);
       up_tags  = up_old[31:16];
       up_tags[2*up_cbank +: 2] = up_ctag;
@@ -407,9 +468,9 @@ module omu_pe #(
         if (up_tags[2*i +: 2] == omu_pkg::TagUnknown || up_tags[2*i +: 2] == omu_pkg::TagInner) begin
           up_all_leaf = 1'b0;
         end
-        if (up_row[i*SW +: LW] != up_row[0 +: LW]) up_all_eq = 1'b0;
+        if (up_lo[i*LW +: LW] != up_lo[0 +: LW]) up_all_eq = 1'b0;
         mx_v1[i] = (up_tags[2*i +: 2] != omu_pkg::TagUnknown);
-        mx_l1[i*LW +: LW] = up_row[i*SW +: LW];
+        mx_l1[i*LW +: LW] = up_lo[i*LW +: LW];
       end
       for (int unsigned i = 0; i < 4; i++) begin
         mx_v2[i] = mx_v1[2*i] || mx_v1[2*i+1];
@@ -429,7 +490,7 @@ module omu_pe #(
                ? mx_l3[LW +: LW] : mx_l3[0 +: LW];
       up_prune = up_all_leaf && up_all_eq;
       if (up_prune) begin
-        up_new[LW-1:0] = up_row[0 +: LW];
+        up_new[LW-1:0] = up_lo[0 +: LW];
       end else begin
         up_new = {up_old[SW-1:32], up_tags, up_max};
       end
@@ -451,17 +512,17 @@ module omu_pe #(
   // Control
   // ---------------------------------------------------------------------------------------
   logic [RowW-1:0]    alloc_row;      // row taken in StAlloc
-  logic [3:0]         wb_idx;         // slot to write back (eviction or flush)
-  logic               wb_any;         // OpRead: some slot is dirty
+  logic [3:0]         fl_idx;         // OpRead flush: the lowest dirty slot
+  logic               fl_any;         // OpRead: some slot is dirty
   logic               rd_in_range;    // OpRead row inside the memory
 
   always_comb begin
-    wb_any = 1'b0;
-    wb_idx = '0;
+    fl_any = 1'b0;
+    fl_idx = '0;
     for (int l = Levels - 1; l >= 1; l--) begin
-      if (slot_v_q[l] && slot_d_q[l] != '0) begin
-        wb_any = 1'b1;
-        wb_idx = 4'(l);
+      if (slot_dany[l]) begin
+        fl_any = 1'b1;
+        fl_idx = 4'(l);
       end
     end
   end
@@ -494,16 +555,16 @@ module omu_pe #(
     stk_push_data = '0;
     slot_clear    = 1'b0;
 
-    // Port 1: the fill of the read data (StWalk), a new row (StAlloc), an invalidation (StUp)
-    p1_we = 1'b0;  p1_wdat = 1'b0;  p1_v = 1'b0;  p1_idx = '0;  p1_row = '0;  p1_words = '0;
-    p1_dirty = '0;
+    // Row port: the fill of the read data (StWalk), a new row (StAlloc), an invalidation (StUp)
+    p1_we = 1'b0;  p1_wdat = 1'b0;  p1_v = 1'b0;  p1_idx = '0;  p1_row = '0;  p1_dirty = '0;
     if (fill_q) begin
       p1_we = 1'b1;  p1_wdat = 1'b1;  p1_v = 1'b1;  p1_idx = fill_idx_q;  p1_row = fill_row_q;
-      p1_words = rd_row;
     end
-    // Port 2: a word write (the leaf, an ancestor, a parent's new pointer) or a write-back
-    p2_we = 1'b0;  p2_wdat = 1'b0;  p2_v = 1'b0;  p2_idx = '0;  p2_row = '0;  p2_words = '0;
-    p2_dirty = '0;
+    // Word port: the leaf, a parent's new pointer, an ancestor
+    pw_we = 1'b0;  pw_idx = '0;  pw_bank = '0;  pw_word = '0;
+    // Write-back (one place for its three uses: an eviction before a read, before a new row,
+    // and the flush before a readback)
+    wb_go = 1'b0;  wb_sel = '0;
 
     inc_noop = 1'b0;  inc_prune = 1'b0;  inc_expand = 1'b0;  inc_refused = 1'b0;
     alloc_row = '0;
@@ -516,16 +577,11 @@ module omu_pe #(
           unique case (h_op)
             omu_pkg::OpUpdate, omu_pkg::OpQuery: begin
               if (wmiss != '0) begin
-                if (slot_v_q[m_idx + 4'd1] && slot_d_q[m_idx + 4'd1] != '0) begin
+                if (m_dirty) begin
                   // The slot of the missing level holds another dirty row: write it back
                   // first (its dirty words), then read next cycle.
-                  bank_addr = slot_row_q[m_idx + 4'd1];
-                  for (int unsigned b = 0; b < NB; b++) begin
-                    bank_req[b]   = slot_d_q[m_idx + 4'd1][b];
-                    bank_we[b]    = slot_d_q[m_idx + 4'd1][b];
-                    bank_wdata[b] = to_word(slot_w_q[m_idx + 4'd1][b*SW +: SW]);
-                  end
-                  p2_we = 1'b1;  p2_idx = m_idx + 4'd1;  p2_v = 1'b1;  p2_dirty = '0;
+                  wb_go  = 1'b1;
+                  wb_sel = {wmiss[Levels-2:0], 1'b0};
                 end else begin
                   bank_req   = '1;
                   bank_addr  = m_ptr;
@@ -557,16 +613,12 @@ module omu_pe #(
                 expand_d = t_ex;   // a terminal node that exists above the leaves is pruned
                 tlo_d    = t_ex ? t_lo : '0;
                 if (t_idx == LeafIdx) begin
-                  // The leaf (existing or new, in a cached row): its new value now.
-                  p2_we = 1'b1;  p2_wdat = 1'b1;  p2_v = 1'b1;  p2_idx = LeafIdx;
-                  if (fill_q && fill_idx_q == LeafIdx) begin
-                    p2_row = fill_row_q;  p2_words = rd_row;  p2_dirty = '0;
-                  end else begin
-                    p2_row = slot_row_q[LeafIdx];  p2_words = slot_w_q[LeafIdx];
-                    p2_dirty = slot_d_q[LeafIdx];
-                  end
-                  p2_words[wc[LeafIdx]*SW +: SW] = {RowW'(0), 16'h0, leaf_lo};
-                  p2_dirty[wc[LeafIdx]] = 1'b1;
+                  // The leaf (existing or new, in a cached row or the row being filled): its
+                  // new value now.
+                  pw_we   = 1'b1;
+                  pw_idx  = LeafIdx;
+                  pw_bank = wc[LeafIdx];
+                  pw_word = {RowW'(0), 16'h0, leaf_lo};
                   lvl_d   = LeafIdx - 4'd1;
                   state_d = StUp;
                 end else begin
@@ -576,15 +628,10 @@ module omu_pe #(
               end
             end
             omu_pkg::OpRead: begin
-              if (wb_any) begin
+              if (fl_any) begin
                 // Flush: the banks must hold every cached word before a readback.
-                bank_addr = slot_row_q[wb_idx];
-                for (int unsigned b = 0; b < NB; b++) begin
-                  bank_req[b]   = slot_d_q[wb_idx][b];
-                  bank_we[b]    = slot_d_q[wb_idx][b];
-                  bank_wdata[b] = to_word(slot_w_q[wb_idx][b*SW +: SW]);
-                end
-                p2_we = 1'b1;  p2_idx = wb_idx;  p2_v = 1'b1;  p2_dirty = '0;
+                wb_go  = 1'b1;
+                wb_sel = onehot16(fl_idx);
               end else if ({hk[31:16], hk[15:0]} == 32'd0 && hk[34:32] == 3'd0) begin
                 rsp_d = '0;
                 rsp_d.op = omu_pkg::OpRead;
@@ -623,25 +670,12 @@ module omu_pe #(
           next_unused_d = next_unused_q + RowCntW'(1);
         end
         inc_expand = expand_q;
-        if (slot_v_q[lvl_q + 4'd1] && slot_d_q[lvl_q + 4'd1] != '0) begin
-          bank_addr = slot_row_q[lvl_q + 4'd1];
-          for (int unsigned b = 0; b < NB; b++) begin
-            bank_req[b]   = slot_d_q[lvl_q + 4'd1][b];
-            bank_we[b]    = slot_d_q[lvl_q + 4'd1][b];
-            bank_wdata[b] = to_word(slot_w_q[lvl_q + 4'd1][b*SW +: SW]);
-          end
-        end
+        wb_go  = 1'b1;
+        wb_sel = onehot16(lvl_q + 4'd1);
         // The new row: 8 leaves of the pruned value (expansion) or 8 empty words (new path),
         // every word dirty; in the leaf row the path's leaf gets its new value now.
         p1_we = 1'b1;  p1_wdat = 1'b1;  p1_v = 1'b1;  p1_idx = lvl_q + 4'd1;  p1_row = alloc_row;
         p1_dirty = '1;
-        for (int unsigned b = 0; b < NB; b++) begin
-          p1_words[b*SW +: SW] = {RowW'(0), 16'h0, (expand_q ? tlo_q : LW'(0))};
-        end
-        if (lvl_q == LeafIdx - 4'd1) begin
-          p1_words[key_child(hk, LeafIdx)*SW +: SW] =
-              {RowW'(0), 16'h0, clamp_add(tlo_q, h_delta, h_cmin, h_cmax)};
-        end
         // W_j gets the new row; an expanded node gets 8 leaf children of its value.
         if (lvl_q == 4'd0) begin
           root_word_d = '0;
@@ -651,13 +685,11 @@ module omu_pe #(
             root_word_d[LW-1:0] = tlo_q;
           end
         end else begin
-          p2_we = 1'b1;  p2_wdat = 1'b1;  p2_v = 1'b1;  p2_idx = lvl_q;
-          p2_row = slot_row_q[lvl_q];  p2_words = slot_w_q[lvl_q];
-          p2_dirty = slot_d_q[lvl_q];
-          p2_words[key_child(hk, lvl_q)*SW +: SW] =
-              {alloc_row, (expand_q ? {NB{leaf_tag(tlo_q, h_thres)}} : 16'h0),
-               (expand_q ? tlo_q : LW'(0))};
-          p2_dirty[key_child(hk, lvl_q)] = 1'b1;
+          pw_we   = 1'b1;
+          pw_idx  = lvl_q;
+          pw_bank = key_child(hk, lvl_q);
+          pw_word = {alloc_row, (expand_q ? {NB{leaf_tag(tlo_q, h_thres)}} : 16'h0),
+                     (expand_q ? tlo_q : LW'(0))};
         end
         if (lvl_q == LeafIdx - 4'd1) begin
           state_d = StUp;
@@ -672,17 +704,16 @@ module omu_pe #(
             root_valid_d = 1'b1;
             root_word_d  = up_new;
           end else begin
-            p2_we = 1'b1;  p2_wdat = 1'b1;  p2_v = 1'b1;  p2_idx = lvl_q;
-            p2_row = slot_row_q[lvl_q];  p2_words = slot_w_q[lvl_q];
-            p2_dirty = slot_d_q[lvl_q];
-            p2_words[up_bank*SW +: SW] = up_new;
-            p2_dirty[up_bank] = 1'b1;
+            pw_we   = 1'b1;
+            pw_idx  = lvl_q;
+            pw_bank = up_bank;
+            pw_word = up_new;
           end
         end
         if (up_prune) begin
           // The children row is freed: off the cache unwritten, onto the stack.
           stk_push = 1'b1;
-          stk_push_data = slot_row_q[lvl_q + 4'd1];
+          stk_push_data = up_crow;
           inc_prune = 1'b1;
           p1_we = 1'b1;  p1_idx = lvl_q + 4'd1;  p1_v = 1'b0;  p1_dirty = '0;
         end
@@ -710,7 +741,38 @@ module omu_pe #(
 
       default: state_d = StWalk;
     endcase
+
+    // The slot written back: its row, words and dirty words (none if invalid).
+    wb_words = '0;
+    wb_row   = '0;
+    wb_dirty = '0;
+    for (int unsigned l = 1; l < Levels; l++) begin
+      wb_words = wb_words | ({NB*SW{wb_sel[l]}} & slot_r[l]);
+      wb_row   = wb_row | ({RowW{wb_sel[l]}} & slot_row_q[l]);
+      wb_dirty = wb_dirty | ({NB{wb_sel[l] && slot_v_q[l]}} & slot_d_q[l]);
+    end
+    if (wb_go) begin
+      bank_addr = wb_row;
+      bank_req  = wb_dirty;
+      bank_we   = wb_dirty;
+      for (int unsigned b = 0; b < NB; b++) bank_wdata[b] = to_word(wb_words[b*SW +: SW]);
+    end
   end
+
+  // The row port's words: the read data (a fill) or a new row (StAlloc; the two never meet).
+  always_comb begin
+    if (fill_q) begin
+      p1_words = rd_row;
+    end else begin
+      for (int unsigned b = 0; b < NB; b++) begin
+        p1_words[b*SW +: SW] = {RowW'(0), 16'h0, (expand_q ? tlo_q : LW'(0))};
+        if (lvl_q == LeafIdx - 4'd1 && key_child(hk, LeafIdx) == 3'(b)) begin
+          p1_words[b*SW +: SW] = {RowW'(0), 16'h0, clamp_add(tlo_q, h_delta, h_cmin, h_cmax)};
+        end
+      end
+    end
+  end
+
 
   assign rsp_valid_o  = (state_q == StRsp);
   assign rsp_o        = rsp_q;
@@ -815,6 +877,7 @@ module omu_pe #(
   end
 
   // Slot valid and dirty bits (reset); row numbers and words (no reset: read only when valid).
+  // Per word: the word port wins over the row port, which wins over a write-back's clean.
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       slot_v_q <= '0;
@@ -823,25 +886,31 @@ module omu_pe #(
       slot_v_q <= '0;
       for (int unsigned l = 0; l < Levels; l++) slot_d_q[l] <= '0;
     end else begin
-      if (p1_we) begin
-        slot_v_q[p1_idx] <= p1_v;
-        slot_d_q[p1_idx] <= p1_dirty;
-      end
-      if (p2_we) begin
-        slot_v_q[p2_idx] <= p2_v;
-        slot_d_q[p2_idx] <= p2_dirty;
+      for (int unsigned l = 1; l < Levels; l++) begin
+        if (p1_we && p1_idx == 4'(l)) slot_v_q[l] <= p1_v;
+        for (int unsigned b = 0; b < NB; b++) begin
+          if (pw_we && pw_idx == 4'(l) && pw_bank == 3'(b)) begin
+            slot_d_q[l][b] <= 1'b1;
+          end else if (p1_we && p1_idx == 4'(l)) begin
+            slot_d_q[l][b] <= p1_dirty[b];
+          end else if (wb_go && wb_sel[l]) begin
+            slot_d_q[l][b] <= 1'b0;
+          end
+        end
       end
     end
   end
 
   always_ff @(posedge clk_i) begin
-    if (p1_wdat) begin
-      slot_row_q[p1_idx] <= p1_row;
-      slot_w_q[p1_idx]   <= p1_words;
-    end
-    if (p2_wdat) begin
-      slot_row_q[p2_idx] <= p2_row;
-      slot_w_q[p2_idx]   <= p2_words;
+    for (int unsigned l = 1; l < Levels; l++) begin
+      if (p1_wdat && p1_idx == 4'(l)) slot_row_q[l] <= p1_row;
+      for (int unsigned b = 0; b < NB; b++) begin
+        if (pw_we && pw_idx == 4'(l) && pw_bank == 3'(b)) begin
+          slot_w_q[l][b*SW +: SW] <= pw_word;
+        end else if (p1_wdat && p1_idx == 4'(l)) begin
+          slot_w_q[l][b*SW +: SW] <= p1_words[b*SW +: SW];
+        end
+      end
     end
   end
 
@@ -909,8 +978,12 @@ module omu_pe #(
   // ---------------------------------------------------------------------------------------
 `ifndef SYNTHESIS
   // Checks of the cache, evaluated in simulation only.
-  logic fill_ptr_ok, p1_row_unique, fill_slot_clean;
+  logic fill_ptr_ok, p1_row_unique, fill_slot_clean, fill_leaf_plain;
   always_comb begin
+    fill_leaf_plain = 1'b1;
+    for (int unsigned b = 0; b < NB; b++) begin
+      if (bank_rdata[b][63:LW] != '0) fill_leaf_plain = 1'b0;
+    end
     fill_slot_clean = !slot_v_q[fill_idx_q] || slot_d_q[fill_idx_q] == '0;
     fill_ptr_ok = 1'b1;
     for (int unsigned b = 0; b < NB; b++) begin
@@ -922,7 +995,14 @@ module omu_pe #(
     end
   end
   `OMU_ASSERT(FillPtrInRange_A, fill_q |-> fill_ptr_ok)
+  // Depth-16 nodes have no children: a leaf row from the banks has zero pointers and tags
+  // (the leaf slot keeps their log-odds only).
+  `OMU_ASSERT(FillLeafRowPlain_A, fill_q && fill_idx_q == LeafIdx |-> fill_leaf_plain)
   `OMU_ASSERT(SlotRowUnique_A, p1_wdat && p1_v && !slot_clear |-> p1_row_unique)
+  // The word port writes a slot that holds a row, or the row the row port fills meanwhile.
+  `OMU_ASSERT(WordIntoValidSlot_A, pw_we && !slot_clear |->
+                                   pw_idx != '0 && (slot_v_q[pw_idx] || (p1_wdat && p1_v && p1_idx == pw_idx)))
+  `OMU_ASSERT(WriteBackOneSlot_A, wb_go |-> $onehot(wb_sel) && !wb_sel[0])
   // A row is read into a slot only when the slot's previous row has been written back.
   `OMU_ASSERT(FillIntoCleanSlot_A, fill_q |-> fill_slot_clean)
 `endif

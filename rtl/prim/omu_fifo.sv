@@ -83,7 +83,16 @@ module omu_fifo #(
   assign count_o     = count_q;
   assign in_ready_o  = !full_o;
   assign out_valid_o = !empty_o;
-  assign out_data_o  = mem_q[32'(rptr_q)*Width +: Width];
+
+  // The head: an AND-OR select by the read pointer. (A variable part-select,
+  // mem_q[rptr_q*Width +: Width], makes Yosys build a barrel shifter over the whole vector
+  // with a multiplier for the index: 2.6 k LUTs for a 2 x 116 FIFO.)
+  always_comb begin
+    out_data_o = '0;
+    for (int unsigned i = 0; i < Depth; i++) begin
+      out_data_o = out_data_o | ({Width{rptr_q == PtrW'(i)}} & mem_q[i*Width +: Width]);
+    end
+  end
 
   assign push = in_valid_i & in_ready_o;
   assign pop  = out_valid_o & out_ready_i;
@@ -127,8 +136,8 @@ module omu_fifo #(
   // hold. Written here rather than as a whole next-state vector, so a cycle-based simulator
   // does not copy the storage every cycle.
   always_ff @(posedge clk_i) begin
-    if (push && !clr_i) begin
-      mem_q[32'(wptr_q)*Width +: Width] <= in_data_i;
+    for (int unsigned i = 0; i < Depth; i++) begin
+      if (push && !clr_i && wptr_q == PtrW'(i)) mem_q[i*Width +: Width] <= in_data_i;
     end
   end
 
