@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: Apache-2.0
 #
 # omu_fpga.xdc: Vivado constraints of omu_top in the reduced-memory FPGA configuration
-# (Rows = 2048: 8 PEs x (8 banks 2048x64 + prune stack 2048x11) = 264 RAMB36E1 of the 365 of
-# an XC7A200T, 59 % of an XC7K325T; docs/synthesis.md "Xilinx flow"). The numbers are
+# (Rows = 2048: 8 PEs x (8 banks 2048x64 + prune stack 2048x11) = 264 RAMB36E1, 59 % of an
+# XC7K325T; its 180 k LUTs (Yosys's mapping) fit an XC7K325T, not an XC7A200T;
+# docs/synthesis.md "Xilinx flow"). The numbers are
 # ASSUMPTIONS, written down here and in docs/integration.md ("Timing constraints").
 #
 # Use: an out-of-context run of omu_top (omu_top is the top, its ports are not pins):

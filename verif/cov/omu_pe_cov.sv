@@ -44,10 +44,12 @@ module omu_pe_cov #(
   input logic [3:0]                 fill_idx_q,
   input logic                       fill_d,
   input logic [7:0]                 bank_we,
-  input logic                       wb_any,
-  input logic                       p2_we,
-  input logic                       p2_wdat,
-  input logic [3:0]                 p2_idx,
+  input logic                       fl_any,
+  input logic                       pw_we,
+  input logic [3:0]                 pw_idx,
+  input logic                       p1_wdat,
+  input logic                       p1_v,
+  input logic                       wb_go,
   input logic [15:0]                slot_v_q,
   input logic [7:0]                 slot_d_q [16],
   input logic [3:0]                 lvl_q,
@@ -105,7 +107,7 @@ module omu_pe_cov #(
   `OMU_COVER(C_TWalkWriteBack, go && miss_evicts_dirty && state_d == StWalk)
   `OMU_COVER(C_TWalkNoop,      go && state_q == StWalk && state_d == StWalk && inc_noop)
   `OMU_COVER(C_TWalkRefused,   go && state_q == StWalk && state_d == StWalk && inc_refused)
-  `OMU_COVER(C_TWalkFlush,     go && state_q == StWalk && q_valid && h_op == omu_pkg::OpRead && wb_any)
+  `OMU_COVER(C_TWalkFlush,     go && state_q == StWalk && q_valid && h_op == omu_pkg::OpRead && fl_any)
   `OMU_COVER(C_TWalkRspQuery,  go && state_q == StWalk && state_d == StRsp && h_op == omu_pkg::OpQuery)
   `OMU_COVER(C_TWalkRspRoot,   go && state_q == StWalk && state_d == StRsp && h_op == omu_pkg::OpRead)
   `OMU_COVER(C_TWalkReadWait,  go && state_q == StWalk && state_d == StReadWait)
@@ -134,7 +136,8 @@ module omu_pe_cov #(
   `OMU_COVER(C_AllocWriteBack,    alloc_evicts_dirty)
   `OMU_COVER(C_FlushWriteBack,    state_q == StWalk && q_valid && h_op == omu_pkg::OpRead && bank_we != '0)
   `OMU_COVER(C_PruneDropsDirty,   drop_dirty)
-  `OMU_COVER(C_LeafIntoFill,      walk_on && fill_q && fill_idx_q == I15 && p2_wdat && p2_idx == I15)
+  `OMU_COVER(C_LeafIntoFill,      walk_on && fill_q && fill_idx_q == I15 && pw_we && pw_idx == I15)
+  `OMU_COVER(C_AllocCleanSlot,    state_q == StAlloc && wb_go && bank_we == '0)
 
   // Allocator, prune stack, memory full
   `OMU_COVER(C_AllocFromStack,    state_q == StAlloc && !stk_empty && stk_pop)
@@ -157,7 +160,8 @@ module omu_pe_cov #(
   `OMU_COVER(C_ReqStable,         req_valid_i && !req_ready_o && !clr_i)
   `OMU_COVER(C_RspStable,         rsp_valid_o && !rsp_ready_i && !clr_i)
   `OMU_COVER(C_FillPtrInRange,    fill_q)
-  `OMU_COVER(C_SlotRowUnique,     p2_we && p2_wdat)
+  `OMU_COVER(C_SlotRowUnique,     p1_wdat && p1_v)
+  `OMU_COVER(C_WordIntoFilledSlot, pw_we && fill_q && fill_idx_q == pw_idx)
   `OMU_COVER(C_WalkEndsOnce,      walk_on)
   `OMU_COVER(C_DescendPtrInRange, walk_on && wmiss != '0)
   `OMU_COVER(C_LeafHasNoChildren, walk_on && wreach[I15] && wex[I15])

@@ -97,7 +97,7 @@ mutant fifo_clr_keeps_count fifo_d4 rtl/prim/omu_fifo.sv \
   CountMatchesPtrs_A
 # the output reads the write pointer's entry
 mutant fifo_out_reads_wptr fifo_d4 rtl/prim/omu_fifo.sv \
-  's/assign out_data_o  = mem_q\[32'"'"'(rptr_q)\*Width +: Width\];/assign out_data_o  = mem_q[32'"'"'(wptr_q)*Width +: Width];/' \
+  's/out_data_o = out_data_o | ({Width{rptr_q == /out_data_o = out_data_o | ({Width{wptr_q == /' \
   TrackedAtHead_A
 
 # a pop of an empty stack is carried out (the count wraps)
