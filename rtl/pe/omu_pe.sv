@@ -429,6 +429,12 @@ module omu_pe #(
   logic               up_early;       // unchanged ancestor: stop without writing
   logic               up_lo_same;     // the max of the children is the old value
   logic               up_none_above, up_one_equal;
+  // The stop predicted one level up: the parent W_{j-1} (lvl_q >= 1) will be unchanged by the
+  // new W_j, i.e. its walk-up cycle would find up_early; then this cycle is the last.
+  sword_t             pa_old;         // W_{j-1}
+  logic [NB*LW-1:0]   sib_lo;         // log-odds of W_j's row (slot lvl_q, by the write-back
+                                      // select, idle in StUp): W_j and its siblings
+  logic               pa_none_above, pa_one_equal, pa_same;
 
   // Max of the existing children: a balanced tree of three levels.
   logic [NB-1:0]      mx_v1;  logic [NB*LW-1:0] mx_l1;
@@ -442,6 +448,7 @@ module omu_pe #(
     up_ctag = '0;
     up_tags = '0;  up_all_leaf = 1'b0;  up_all_eq = 1'b0;  up_prune = 1'b0;  up_max = '0;
     up_new = '0;  up_early = 1'b0;  up_lo_same = 1'b0;  up_none_above = 1'b0;  up_one_equal = 1'b0;
+    pa_old = '0;  sib_lo = '0;  pa_none_above = 1'b0;  pa_one_equal = 1'b0;  pa_same = 1'b0;
     mx_v1 = '0;  mx_l1 = '0;  mx_v2 = '0;  mx_l2 = '0;  mx_v3 = '0;  mx_l3 = '0;
     if (up_on) begin
       up_bank  = (lvl_q == 4'd0) ? 3'd0 : key_child(hk, lvl_q);
@@ -505,6 +512,28 @@ module omu_pe #(
       end
       up_lo_same = up_none_above && up_one_equal;
       up_early = (lvl_q < tidx_q) && !up_prune && (up_tags == up_old[31:16]) && up_lo_same;
+      // The parent's walk-up cycle would see: its old word (unchanged: only slot lvl_q is
+      // written now), children W_j's row with W_j's new word. It stops there (up_early) if it
+      // is an ancestor above the terminal, W_j stays inner (not pruned now) under a parent
+      // tag that already says inner (the same tags; the parent then has an inner child and
+      // cannot prune), and the max of its existing children is its old value: no sibling and
+      // no child of W_j (W_j's new value is their max) above it, one of them equal to it.
+      // Decided from the children and siblings in parallel, not through up_new.
+      for (int unsigned l = 0; l < Levels - 1; l++) begin
+        pa_old = pa_old | ({SW{lvl_q == 4'(l + 1)}} & wr[l]);
+      end
+      for (int unsigned i = 0; i < NB; i++) sib_lo[i*LW +: LW] = wb_words[i*SW +: LW];
+      pa_none_above = 1'b1;
+      for (int unsigned i = 0; i < NB; i++) begin
+        if (mx_v1[i] && $signed(mx_l1[i*LW +: LW]) > $signed(pa_old[LW-1:0])) pa_none_above = 1'b0;
+        if (mx_v1[i] && mx_l1[i*LW +: LW] == pa_old[LW-1:0]) pa_one_equal = 1'b1;
+        if (3'(i) != up_bank && pa_old[16 + 2*i +: 2] != omu_pkg::TagUnknown) begin
+          if ($signed(sib_lo[i*LW +: LW]) > $signed(pa_old[LW-1:0])) pa_none_above = 1'b0;
+          if (sib_lo[i*LW +: LW] == pa_old[LW-1:0]) pa_one_equal = 1'b1;
+        end
+      end
+      pa_same = (lvl_q != 4'd0) && (lvl_q <= tidx_q) && !up_prune &&
+                (pa_old[16 + 2*up_bank +: 2] == omu_pkg::TagInner) && pa_none_above && pa_one_equal;
     end
   end
 
@@ -527,6 +556,40 @@ module omu_pe #(
     end
   end
   assign rd_in_range = ({hk[31:16], hk[15:0]} < 32'(Rows));
+
+  // The write-back select: the slot of a missed level that holds a dirty row (StWalk), the
+  // lowest dirty slot before a readback, the slot of a new row (StAlloc, dirty words only).
+  // In StUp it selects W_j's row (slot lvl_q) for the walk up's siblings, without writing.
+  always_comb begin
+    wb_go  = 1'b0;
+    wb_sel = '0;
+    unique case (state_q)
+      StWalk: begin
+        if (q_valid && (h_op == omu_pkg::OpUpdate || h_op == omu_pkg::OpQuery) && wmiss != '0 &&
+            m_dirty) begin
+          wb_go  = 1'b1;
+          wb_sel = {wmiss[Levels-2:0], 1'b0};
+        end else if (q_valid && h_op == omu_pkg::OpRead && fl_any) begin
+          wb_go  = 1'b1;
+          wb_sel = onehot16(fl_idx);
+        end
+      end
+      StAlloc: begin
+        wb_go  = 1'b1;
+        wb_sel = onehot16(lvl_q + 4'd1);
+      end
+      StUp: wb_sel = onehot16(lvl_q);
+      default: ;
+    endcase
+    wb_words = '0;
+    wb_row   = '0;
+    wb_dirty = '0;
+    for (int unsigned l = 1; l < Levels; l++) begin
+      wb_words = wb_words | ({NB*SW{wb_sel[l]}} & slot_r[l]);
+      wb_row   = wb_row | ({RowW{wb_sel[l]}} & slot_row_q[l]);
+      wb_dirty = wb_dirty | ({NB{wb_sel[l] && slot_v_q[l]}} & slot_d_q[l]);
+    end
+  end
 
   always_comb begin
     state_d       = state_q;
@@ -564,7 +627,6 @@ module omu_pe #(
     pw_we = 1'b0;  pw_idx = '0;  pw_bank = '0;  pw_word = '0;
     // Write-back (one place for its three uses: an eviction before a read, before a new row,
     // and the flush before a readback)
-    wb_go = 1'b0;  wb_sel = '0;
 
     inc_noop = 1'b0;  inc_prune = 1'b0;  inc_expand = 1'b0;  inc_refused = 1'b0;
     alloc_row = '0;
@@ -579,9 +641,7 @@ module omu_pe #(
               if (wmiss != '0) begin
                 if (m_dirty) begin
                   // The slot of the missing level holds another dirty row: write it back
-                  // first (its dirty words), then read next cycle.
-                  wb_go  = 1'b1;
-                  wb_sel = {wmiss[Levels-2:0], 1'b0};
+                  // first (its dirty words; wb_go, the write-back select), then read next cycle.
                 end else begin
                   bank_req   = '1;
                   bank_addr  = m_ptr;
@@ -629,9 +689,7 @@ module omu_pe #(
             end
             omu_pkg::OpRead: begin
               if (fl_any) begin
-                // Flush: the banks must hold every cached word before a readback.
-                wb_go  = 1'b1;
-                wb_sel = onehot16(fl_idx);
+                // Flush: the banks must hold every cached word before a readback (wb_go).
               end else if ({hk[31:16], hk[15:0]} == 32'd0 && hk[34:32] == 3'd0) begin
                 rsp_d = '0;
                 rsp_d.op = omu_pkg::OpRead;
@@ -670,8 +728,6 @@ module omu_pe #(
           next_unused_d = next_unused_q + RowCntW'(1);
         end
         inc_expand = expand_q;
-        wb_go  = 1'b1;
-        wb_sel = onehot16(lvl_q + 4'd1);
         // The new row: 8 leaves of the pruned value (expansion) or 8 empty words (new path),
         // every word dirty; in the leaf row the path's leaf gets its new value now.
         p1_we = 1'b1;  p1_wdat = 1'b1;  p1_v = 1'b1;  p1_idx = lvl_q + 4'd1;  p1_row = alloc_row;
@@ -717,7 +773,7 @@ module omu_pe #(
           inc_prune = 1'b1;
           p1_we = 1'b1;  p1_idx = lvl_q + 4'd1;  p1_v = 1'b0;  p1_dirty = '0;
         end
-        if (up_early || lvl_q == 4'd0) begin
+        if (up_early || pa_same || lvl_q == 4'd0) begin
           q_pop = 1'b1;
           state_d = StWalk;
         end else begin
@@ -742,15 +798,6 @@ module omu_pe #(
       default: state_d = StWalk;
     endcase
 
-    // The slot written back: its row, words and dirty words (none if invalid).
-    wb_words = '0;
-    wb_row   = '0;
-    wb_dirty = '0;
-    for (int unsigned l = 1; l < Levels; l++) begin
-      wb_words = wb_words | ({NB*SW{wb_sel[l]}} & slot_r[l]);
-      wb_row   = wb_row | ({RowW{wb_sel[l]}} & slot_row_q[l]);
-      wb_dirty = wb_dirty | ({NB{wb_sel[l] && slot_v_q[l]}} & slot_d_q[l]);
-    end
     if (wb_go) begin
       bank_addr = wb_row;
       bank_req  = wb_dirty;

@@ -63,11 +63,13 @@ module omu_pe_cov #(
   input logic                       inc_expand,
   input logic                       inc_refused,
   input logic                       up_early,
+  input logic                       pa_same,
   input logic                       err_clear_i,
   input logic                       overflow_q
 );
 
   localparam logic [3:0] I0 = 4'd0;    // the PE root (depth 1)
+  localparam logic [3:0] I1 = 4'd1;    // depth 2: the children of the PE root
   localparam logic [3:0] I14 = 4'd14;  // depth 15: the parents of the leaves
   localparam logic [3:0] I15 = 4'd15;  // the leaves
 
@@ -118,6 +120,11 @@ module omu_pe_cov #(
   `OMU_COVER(C_TUpUp,          go && state_q == StUp && state_d == StUp)
   `OMU_COVER(C_TUpWalkEarly,   go && state_q == StUp && state_d == StWalk && up_early)
   `OMU_COVER(C_TUpWalkRoot,    go && state_q == StUp && state_d == StWalk && !up_early && lvl_q == I0)
+  // The stop predicted one level up (the parent unchanged): at depth 15, at depth 2 (the
+  // parent is the PE root), after a prune below
+  `OMU_COVER(C_TUpWalkPredicted, go && state_q == StUp && state_d == StWalk && !up_early && pa_same)
+  `OMU_COVER(C_PredictedAtDepth15, state_q == StUp && pa_same && lvl_q == I14)
+  `OMU_COVER(C_PredictedUnderRoot, state_q == StUp && pa_same && lvl_q == I1)
   `OMU_COVER(C_TReadWaitRsp,   go && state_q == StReadWait && state_d == StRsp)
   `OMU_COVER(C_TRspRsp,        go && state_q == StRsp && state_d == StRsp)
   `OMU_COVER(C_TRspWalk,       go && state_q == StRsp && state_d == StWalk)
