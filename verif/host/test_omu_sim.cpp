@@ -262,6 +262,14 @@ TEST(OmuSim, UpdatesEndToEndWithExportAndJson) {
                               " --json " + q(js));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
+  // The text report: every line of the block is "  label value" with a space after the label
+  // ("bank words/update" once ran into its value).
+  for (const char* label : {"cycles/update", "PE busy %", "PE cycles/update", "bank words/update", "no-op updates"}) {
+    const auto at = r.out.find(std::string("\n  ") + label);
+    ASSERT_NE(at, std::string::npos) << label << " in\n" << r.out;
+    const auto after = at + 3 + std::string(label).size();
+    EXPECT_EQ(r.out.at(after), ' ') << label << " has no separator in\n" << r.out;
+  }
 
   const nlohmann::json j = read_json(js);
   // The documented fields with their types (docs/user-guide.md, --json): counts are integers.

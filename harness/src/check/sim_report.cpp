@@ -44,7 +44,9 @@ nlohmann::ordered_json nums(const std::vector<double>& v) {
 
 std::string format_text(const SimReport& r) {
   std::string s;
-  auto line = [&](const char* label, const std::string& v) { s += fmt::format("  {:<17}{}\n", label, v); };
+  // Labels in a 16-column field and a space: a 17-character label ("bank words/update") still
+  // gets its separator.
+  auto line = [&](const char* label, const std::string& v) { s += fmt::format("  {:<16} {}\n", label, v); };
   s += "omu-sim report\n";
   if (r.format == "updates")
     line("input", fmt::format("{} (direct voxel updates)", r.input));
