@@ -170,7 +170,11 @@ function(omu_pgo_use target)
   endforeach()
   # -Wno-missing-profile: inline functions the instrumented build inlined everywhere have no
   # profile of their own (~120 warnings); pgo_train.cmake fails the build if no profile was written.
-  omu_pgo_flags(${target} -fprofile-use=${PU_PROFILE} -fprofile-partial-training -Wno-missing-profile)
+  # -fno-tracer: -fprofile-use turns on GCC's tail duplication (-ftracer), which on the PE's
+  # verilated functions (thousands of branches each) took ~100 s per file instead of ~4 s
+  # (9 files: ~9 minutes of the build on 2 cores; docs/simulator-speed.md).
+  omu_pgo_flags(${target} -fprofile-use=${PU_PROFILE} -fprofile-partial-training -Wno-missing-profile
+                -fno-tracer)
 endfunction()
 
 # ---------------------------------------------------------------------------------------------

@@ -53,13 +53,16 @@ set_target_properties(omu-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY
 # omu-sim-fast: the same program on the speed build of the same RTL (omu_verilate FAST: no
 # SystemVerilog assertions, no waveform support; same cycles and map). `omu-sim --fast` runs it
 # (it must sit next to omu-sim). Not in coverage builds.
-# OMU_SIM_PGO (GCC): omu-sim-fast is built with profile-guided optimisation. The build links
+# OMU_SIM_PGO (GCC, off by default): omu-sim-fast is built with profile-guided optimisation.
+# With the path-cached PE it no longer pays: measured on the main job (--check none), 26.5 s of
+# user CPU with PGO against 25.3 s at -O3 without, and it costs the build a second model
+# (docs/simulator-speed.md, "The path-cached PE in simulation"). When on, the build links
 # omu-sim-fast-train (the same program and model, instrumented), runs it on the first
 # OMU_SIM_PGO_POINTS lines of the embedded scan.dat (harness/cmake/pgo_train.cmake, a few
 # seconds), and compiles omu-sim-fast from the same sources with the profile it wrote; an RTL
 # or harness source change trains again. Same cycles and map as without: only the compiler's
 # code layout, inlining and branch order change (docs/simulator-speed.md).
-option(OMU_SIM_PGO "Profile-guided optimisation of omu-sim-fast (GCC)" ON)
+option(OMU_SIM_PGO "Profile-guided optimisation of omu-sim-fast (GCC)" OFF)
 set(OMU_SIM_PGO_POINTS 2000 CACHE STRING "Lines of scan.dat in omu-sim-fast's PGO training run")
 if(NOT OMU_COVERAGE)
   set(_sim_libs omu_vsim omu_check omu_io omu_driver omu_ref omu_model CLI11::CLI11)

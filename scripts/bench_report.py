@@ -459,7 +459,7 @@ def speed_table(c):
     L = ["### The checked and the fast build, side by side\n"]
     L.append(
         "Each input simulated by `omu-sim` (checked build: assertions, trace support) and then by `omu-sim-fast` (no "
-        "assertions, no trace support, profile-guided optimisation unless configured with `-DOMU_SIM_PGO=OFF`), back "
+        "assertions, no trace support, compiled at `-O3`, or with profile-guided optimisation when configured with `-DOMU_SIM_PGO=ON`), back "
         "to back, `--check none`; the rate is simulated cycles per host second of the simulation of the scans "
         "(`sim_wall_s`, wall time: the host is shared, so the load average before each run is given). Both builds must "
         "report the same cycles, updates and nodes (checked here: a difference fails the bench).\n"

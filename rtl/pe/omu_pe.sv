@@ -167,6 +167,16 @@ module omu_pe #(
     for (int unsigned b = 0; b < NB; b++) row_word = row_word | ({SW{i == 3'(b)}} & r[b*SW +: SW]);
   endfunction
 
+  // A slot's next row: the row port's row (p1) or the old one, with the word port's word (pw)
+  // in its bank.
+  function automatic srow_t row_merge(srow_t old, logic p1, srow_t p1_row, logic pw,
+                                      logic [2:0] pw_b, sword_t pw_w);
+    row_merge = p1 ? p1_row : old;
+    for (int unsigned b = 0; b < NB; b++) begin
+      if (pw && pw_b == 3'(b)) row_merge[b*SW +: SW] = pw_w;
+    end
+  endfunction
+
   function automatic logic [Levels-1:0] onehot16(logic [3:0] i);
     onehot16 = '0;
     for (int unsigned l = 0; l < Levels; l++) onehot16[l] = (i == 4'(l));
@@ -261,12 +271,13 @@ module omu_pe #(
   logic [Levels-1:0]  slot_v_q;            // slot holds a row
   logic [RowW-1:0]    slot_row_q [Levels]; // its row number
   srow_t              slot_w_q [Levels];   // its 8 words
-  logic [NB-1:0]      slot_d_q [Levels];   // dirty words
+  logic [Levels*NB-1:0] slot_d_q;         // dirty words, slot l at [l*NB +: NB] (one flat
+                                           // vector: a single register in simulation)
   logic [Levels-1:0]  slot_dany;           // valid with a dirty word
   logic               slot_clear;          // OpClear: every slot invalid
-  srow_t              slot_r [Levels];     // the words as read: in the leaf slot (depth-16
-                                           // nodes, never with children) log-odds only, so
-                                           // its pointer and tag flip-flops are removed
+  srow_t              leaf_r;              // the leaf slot (depth-16 nodes, never with
+                                           // children) as read: log-odds only, so its pointer
+                                           // and tag flip-flops are removed
   // Row port: a whole row into slot p1_idx (a fill or a new row; p1_wdat) or a change of its
   // valid and dirty bits only (an invalidation). Word port: one word into slot pw_idx, bank
   // pw_bank, marked dirty; on its word it wins over the row port. Write-back: the dirty words
@@ -312,7 +323,6 @@ module omu_pe #(
   // miss: that row is read next).
   // ---------------------------------------------------------------------------------------
   logic               walk_on;
-  sword_t             wr [Levels];        // W_j(k) from the slots alone (any state)
   sword_t             fill_word;          // W_j(k) of the row being filled, from the read data
   sword_t             wv [Levels];        // W_j(k) of the walk (the fill bypassed in)
   logic [2:0]         wc [Levels];        // bank of W_j in its row
@@ -332,23 +342,18 @@ module omu_pe #(
   assign walk_on = st_walk_q && q_valid &&
                    (h_op == omu_pkg::OpUpdate || h_op == omu_pkg::OpQuery);
 
-  // The path words of the head's key in the slots: one 8-to-1 select per level, shared by the
-  // walk and the walk up (whose old word and child word they are).
+  // The path words of the head's key in the slots, W_j(k): one 8-to-1 select per level
+  // (row_word of slot j by wc[j]). The walk and the walk up (whose old word and child word
+  // they are) each write the same selects inside their own enable, so an idle PE evaluates
+  // none of them in simulation (Verilator evaluates every process every cycle); synthesis
+  // merges the two identical copies into one (opt_merge) and needs no extra gate for it
+  // (docs/simulator-speed.md).
   always_comb begin
-    for (int unsigned l = 0; l < Levels; l++) begin
-      slot_r[l] = slot_w_q[l];
-      if (l == Levels - 1) begin
-        for (int unsigned b = 0; b < NB; b++) slot_r[l][b*SW + LW +: SW - LW] = '0;
-      end
-    end
-    wr[0] = root_word_q;
+    leaf_r = '0;
+    for (int unsigned b = 0; b < NB; b++) leaf_r[b*SW +: LW] = slot_w_q[LeafIdx][b*SW +: LW];
     wc[0] = '0;
-    for (int unsigned l = 1; l < Levels; l++) begin
-      wc[l] = key_child(hk, 4'(l));
-      wr[l] = row_word(slot_r[l], wc[l]);
-    end
-    fill_word = row_word(rd_row, key_child(hk, fill_idx_q));
-    for (int unsigned l = 0; l < Levels; l++) slot_dany[l] = slot_v_q[l] && (slot_d_q[l] != '0);
+    for (int unsigned l = 1; l < Levels; l++) wc[l] = key_child(hk, 4'(l));
+    for (int unsigned l = 0; l < Levels; l++) slot_dany[l] = slot_v_q[l] && (slot_d_q[l*NB +: NB] != '0);
   end
 
   always_comb begin
@@ -356,7 +361,9 @@ module omu_pe #(
     wex = '0;  winn = '0;  whit = '0;  wreach = '0;  wterm = '0;  wmiss = '0;
     t_lo = '0;  t_ex = 1'b0;  t_idx = '0;  m_idx = '0;  m_ptr = '0;  m_dirty = 1'b0;
     need_rows = '0;  avail_rows = '0;  noop = 1'b0;  refuse = 1'b0;  leaf_lo = '0;  leaf_tags = 1'b0;
+    fill_word = '0;
     if (walk_on) begin
+      fill_word = row_word(rd_row, key_child(hk, fill_idx_q));
       wv[0]   = root_word_q;
       wex[0]  = root_valid_q;
       whit[0] = 1'b1;
@@ -365,7 +372,7 @@ module omu_pe #(
           wv[l]   = fill_word;
           whit[l] = (fill_row_q == wv[l-1][32 +: RowW]);
         end else begin
-          wv[l]   = wr[l];
+          wv[l]   = row_word((l == Levels - 1) ? leaf_r : slot_w_q[l], wc[l]);
           whit[l] = slot_v_q[l] && (slot_row_q[l] == wv[l-1][32 +: RowW]);
         end
         wex[l] = (wv[l-1][16 + 2*wc[l] +: 2] != omu_pkg::TagUnknown);
@@ -415,6 +422,7 @@ module omu_pe #(
   // (slot j, which holds the updated child W_{j+1}) and its old word.
   // ---------------------------------------------------------------------------------------
   logic               up_on;
+  sword_t             wr [Levels];    // the path words W_j(k) (as in the walk; zero outside StUp)
   logic [2:0]         up_bank;        // bank of W_j in its row (slot j - 1)
   logic [2:0]         up_cbank;       // bank of W_{j+1} in the children row
   sword_t             up_old;
@@ -450,7 +458,12 @@ module omu_pe #(
     up_new = '0;  up_early = 1'b0;  up_lo_same = 1'b0;  up_none_above = 1'b0;  up_one_equal = 1'b0;
     pa_old = '0;  sib_lo = '0;  pa_none_above = 1'b0;  pa_one_equal = 1'b0;  pa_same = 1'b0;
     mx_v1 = '0;  mx_l1 = '0;  mx_v2 = '0;  mx_l2 = '0;  mx_v3 = '0;  mx_l3 = '0;
+    for (int unsigned l = 0; l < Levels; l++) wr[l] = '0;
     if (up_on) begin
+      wr[0] = root_word_q;
+      for (int unsigned l = 1; l < Levels; l++) begin
+        wr[l] = row_word((l == Levels - 1) ? leaf_r : slot_w_q[l], wc[l]);
+      end
       up_bank  = (lvl_q == 4'd0) ? 3'd0 : key_child(hk, lvl_q);
       up_cbank = key_child(hk, 4'(lvl_q + 4'd1));
       // Old word and child word: the path words of levels j and j + 1 (wr); the children's
@@ -462,7 +475,7 @@ module omu_pe #(
           up_crow  = up_crow | ({RowW{lvl_q + 4'd1 == 4'(l)}} & slot_row_q[l]);
           for (int unsigned i = 0; i < NB; i++) begin
             up_lo[i*LW +: LW] = up_lo[i*LW +: LW] |
-                                ({LW{lvl_q + 4'd1 == 4'(l)}} & slot_r[l][i*SW +: LW]);
+                                ({LW{lvl_q + 4'd1 == 4'(l)}} & slot_w_q[l][i*SW +: LW]);
           end
         end
       end
@@ -584,10 +597,16 @@ module omu_pe #(
     wb_words = '0;
     wb_row   = '0;
     wb_dirty = '0;
+    // Simulation speed: Verilator evaluates every process in every cycle, so under VERILATOR
+    // the select is skipped when no slot is selected. That changes no value (with wb_sel zero
+    // the AND-OR gives zero anyway); synthesis sees the select alone (docs/simulator-speed.md).
+`ifdef VERILATOR
+    if (wb_sel != '0)
+`endif
     for (int unsigned l = 1; l < Levels; l++) begin
-      wb_words = wb_words | ({NB*SW{wb_sel[l]}} & slot_r[l]);
+      wb_words = wb_words | ({NB*SW{wb_sel[l]}} & ((l == Levels - 1) ? leaf_r : slot_w_q[l]));
       wb_row   = wb_row | ({RowW{wb_sel[l]}} & slot_row_q[l]);
-      wb_dirty = wb_dirty | ({NB{wb_sel[l] && slot_v_q[l]}} & slot_d_q[l]);
+      wb_dirty = wb_dirty | ({NB{wb_sel[l] && slot_v_q[l]}} & slot_d_q[l*NB +: NB]);
     end
   end
 
@@ -925,23 +944,34 @@ module omu_pe #(
 
   // Slot valid and dirty bits (reset); row numbers and words (no reset: read only when valid).
   // Per word: the word port wins over the row port, which wins over a write-back's clean.
+  // Each slot's words are written as one row (the words not written keep their value): in
+  // simulation one delayed write per slot, not one per word; the same flip-flops and enables.
+  logic [Levels-1:0] pw_hit, p1_hit, p1_whit;
+  always_comb begin
+    for (int unsigned l = 0; l < Levels; l++) begin
+      pw_hit[l]  = pw_we && pw_idx == 4'(l);
+      p1_hit[l]  = p1_we && p1_idx == 4'(l);
+      p1_whit[l] = p1_wdat && p1_idx == 4'(l);
+    end
+  end
+
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       slot_v_q <= '0;
-      for (int unsigned l = 0; l < Levels; l++) slot_d_q[l] <= '0;
+      slot_d_q <= '0;
     end else if (clr_i || slot_clear) begin
       slot_v_q <= '0;
-      for (int unsigned l = 0; l < Levels; l++) slot_d_q[l] <= '0;
-    end else begin
+      slot_d_q <= '0;
+    end else if (pw_we || p1_we || wb_go) begin
       for (int unsigned l = 1; l < Levels; l++) begin
-        if (p1_we && p1_idx == 4'(l)) slot_v_q[l] <= p1_v;
+        if (p1_hit[l]) slot_v_q[l] <= p1_v;
         for (int unsigned b = 0; b < NB; b++) begin
-          if (pw_we && pw_idx == 4'(l) && pw_bank == 3'(b)) begin
-            slot_d_q[l][b] <= 1'b1;
-          end else if (p1_we && p1_idx == 4'(l)) begin
-            slot_d_q[l][b] <= p1_dirty[b];
+          if (pw_hit[l] && pw_bank == 3'(b)) begin
+            slot_d_q[l*NB + b] <= 1'b1;
+          end else if (p1_hit[l]) begin
+            slot_d_q[l*NB + b] <= p1_dirty[b];
           end else if (wb_go && wb_sel[l]) begin
-            slot_d_q[l][b] <= 1'b0;
+            slot_d_q[l*NB + b] <= 1'b0;
           end
         end
       end
@@ -949,13 +979,11 @@ module omu_pe #(
   end
 
   always_ff @(posedge clk_i) begin
-    for (int unsigned l = 1; l < Levels; l++) begin
-      if (p1_wdat && p1_idx == 4'(l)) slot_row_q[l] <= p1_row;
-      for (int unsigned b = 0; b < NB; b++) begin
-        if (pw_we && pw_idx == 4'(l) && pw_bank == 3'(b)) begin
-          slot_w_q[l][b*SW +: SW] <= pw_word;
-        end else if (p1_wdat && p1_idx == 4'(l)) begin
-          slot_w_q[l][b*SW +: SW] <= p1_words[b*SW +: SW];
+    if (pw_we || p1_wdat) begin
+      for (int unsigned l = 1; l < Levels; l++) begin
+        if (p1_whit[l]) slot_row_q[l] <= p1_row;
+        if (pw_hit[l] || p1_whit[l]) begin
+          slot_w_q[l] <= row_merge(slot_w_q[l], p1_whit[l], p1_words, pw_hit[l], pw_bank, pw_word);
         end
       end
     end
@@ -1028,17 +1056,22 @@ module omu_pe #(
   logic fill_ptr_ok, p1_row_unique, fill_slot_clean, fill_leaf_plain;
   always_comb begin
     fill_leaf_plain = 1'b1;
-    for (int unsigned b = 0; b < NB; b++) begin
-      if (bank_rdata[b][63:LW] != '0) fill_leaf_plain = 1'b0;
-    end
-    fill_slot_clean = !slot_v_q[fill_idx_q] || slot_d_q[fill_idx_q] == '0;
+    fill_slot_clean = 1'b1;
     fill_ptr_ok = 1'b1;
-    for (int unsigned b = 0; b < NB; b++) begin
-      if (bank_rdata[b][63:32] >= 32'(Rows)) fill_ptr_ok = 1'b0;
-    end
     p1_row_unique = 1'b1;
-    for (int unsigned l = 1; l < Levels; l++) begin
-      if (4'(l) != p1_idx && slot_v_q[l] && slot_row_q[l] == p1_row) p1_row_unique = 1'b0;
+    if (fill_q) begin  // evaluated only where the assertions below use them
+      for (int unsigned b = 0; b < NB; b++) begin
+        if (bank_rdata[b][63:LW] != '0) fill_leaf_plain = 1'b0;
+      end
+      fill_slot_clean = !slot_v_q[fill_idx_q] || slot_d_q[fill_idx_q*NB +: NB] == '0;
+      for (int unsigned b = 0; b < NB; b++) begin
+        if (bank_rdata[b][63:32] >= 32'(Rows)) fill_ptr_ok = 1'b0;
+      end
+    end
+    if (p1_wdat) begin
+      for (int unsigned l = 1; l < Levels; l++) begin
+        if (4'(l) != p1_idx && slot_v_q[l] && slot_row_q[l] == p1_row) p1_row_unique = 1'b0;
+      end
     end
   end
   `OMU_ASSERT(FillPtrInRange_A, fill_q |-> fill_ptr_ok)

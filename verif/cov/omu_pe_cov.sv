@@ -51,7 +51,7 @@ module omu_pe_cov #(
   input logic                       p1_v,
   input logic                       wb_go,
   input logic [15:0]                slot_v_q,
-  input logic [7:0]                 slot_d_q [16],
+  input logic [127:0]               slot_d_q,
   input logic [3:0]                 lvl_q,
   input logic [RowCntW-1:0]         next_unused_q,
   input logic                       stk_push,
@@ -84,9 +84,9 @@ module omu_pe_cov #(
   // replaces was dirty (written back).
   logic drop_dirty, alloc_evicts_dirty, miss_evicts_dirty;
   always_comb begin
-    drop_dirty = inc_prune && slot_v_q[lvl_q + 4'd1] && slot_d_q[lvl_q + 4'd1] != '0;
+    drop_dirty = inc_prune && slot_v_q[lvl_q + 4'd1] && slot_d_q[(lvl_q + 4'd1)*8 +: 8] != '0;
     alloc_evicts_dirty = state_q == StAlloc && slot_v_q[lvl_q + 4'd1] &&
-                         slot_d_q[lvl_q + 4'd1] != '0;
+                         slot_d_q[(lvl_q + 4'd1)*8 +: 8] != '0;
     miss_evicts_dirty = walk_on && wmiss != '0 && bank_we != '0;
   end
 
