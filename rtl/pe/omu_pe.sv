@@ -167,11 +167,11 @@ module omu_pe #(
     for (int unsigned b = 0; b < NB; b++) row_word = row_word | ({SW{i == 3'(b)}} & r[b*SW +: SW]);
   endfunction
 
-  // A slot's next row: the row port's row (p1) or the old one, with the word port's word (pw)
-  // in its bank.
-  function automatic srow_t row_merge(srow_t old, logic p1, srow_t p1_row, logic pw,
+  // A slot's next row: the row port's words (p1) or the old ones, with the word port's word
+  // (pw) in its bank.
+  function automatic srow_t row_merge(srow_t old, logic p1, srow_t p1_w, logic pw,
                                       logic [2:0] pw_b, sword_t pw_w);
-    row_merge = p1 ? p1_row : old;
+    row_merge = p1 ? p1_w : old;
     for (int unsigned b = 0; b < NB; b++) begin
       if (pw && pw_b == 3'(b)) row_merge[b*SW +: SW] = pw_w;
     end
