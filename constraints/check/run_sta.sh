@@ -112,18 +112,21 @@ want=$((2 + ptr_const))
 unexpected=$(echo "$setup" | grep -v -E "^Warning: There are $want unconstrained endpoints\.\$" |
   grep -v -E '^  s_axil_(b|r)resp\[0\]$' | grep -v -E "$ptr_re" | grep -v '^$' || true)
 [ $((ptr_const % 64)) = 0 ] || err "check_setup: $ptr_const constant pointer bits, not the same in every bank"
-[ "$ptr_const" = 0 ] || echo "$setup" | grep -q -E 'u_macro/wdata_i\[63\]$' ||
+# No `echo | grep -q` under pipefail: grep -q stops reading at its first match, and echo of a
+# list longer than a pipe buffer (1,282 lines here) then fails with SIGPIPE: a false FAIL.
+[ "$ptr_const" = 0 ] || grep -q -E 'u_macro/wdata_i\[63\]$' <<< "$setup" ||
   err "check_setup: constant pointer bits not at the top"
 [ -z "$unexpected" ] || err "check_setup: $unexpected"
-sed -n '/^=== paths from rst_ni/,/^===/p' "$WORK/sta.log" | grep -q "No paths found" || err "paths start at rst_ni"
+rst_paths=$(sed -n '/^=== paths from rst_ni/,/^===/p' "$WORK/sta.log")
+grep -q "No paths found" <<< "$rst_paths" || err "paths start at rst_ni"
 recovery=$(sed -n '/^=== worst recovery/,/^=== worst setup/p' "$WORK/sta.log")
 if [ "$async_logic" -gt 0 ]; then
-  echo "$recovery" | grep -q "recovery check" || err "$async_logic flops have a reset from logic, but no recovery check"
-  echo "$recovery" | grep -q "removal check" || err "$async_logic flops have a reset from logic, but no removal check"
+  grep -q "recovery check" <<< "$recovery" || err "$async_logic flops have a reset from logic, but no recovery check"
+  grep -q "removal check" <<< "$recovery" || err "$async_logic flops have a reset from logic, but no removal check"
   [ "${OMU_STA_ONLY_RST_NI:-0}" = 0 ] ||
     err "$async_logic flops have an asynchronous reset/set driven by logic (OMU_STA_ONLY_RST_NI: rst_ni must be the only one)"
 else
-  echo "$recovery" | grep -q -E "recovery check|removal check" &&
+  grep -q -E "recovery check|removal check" <<< "$recovery" &&
     err "recovery/removal paths although every asynchronous reset/set comes from rst_ni"
 fi
 echo "check_setup: ${setup:-clean}"
