@@ -291,6 +291,12 @@ module omu_pe #(
   logic [3:0]         pw_idx;
   logic [2:0]         pw_bank;
   sword_t             pw_word;
+  // Leaf port: the log-odds of word lf_bank of the leaf slot (the decision's leaf write), so
+  // that the word port is free for the leaf's parent in the same cycle. The word port never
+  // writes the leaf slot (WordNotLeaf_A).
+  logic               lf_we;
+  logic [2:0]         lf_bank;
+  logic [LW-1:0]      lf_lo;
   logic               wb_go;
   logic [Levels-1:0]  wb_sel;
   srow_t              wb_words;
@@ -338,6 +344,20 @@ module omu_pe #(
   logic               refuse;             // the update needs more rows than are free
   logic [LW-1:0]      leaf_lo;            // the terminal's new value (terminal at a leaf)
   logic               leaf_tags;          // the depth-16 word of the walk has child tags
+  // The leaf's parent W_15, decided with the leaf (a depth-16 terminal, no fill this cycle)
+  logic [1:0]         lp_tag;             // the new leaf's tag
+  logic [15:0]        lp_tags;            // W_15's new child tags
+  logic               lp_up;              // the new leaf is above W_15's value
+  logic               lp_max_ok;          // W_15's new value is max(its value, new leaf)
+  logic               lp_prune;           // W_15 would be pruned (then the walk up does it)
+  logic               lp_ok;              // W_15 is written in the decision cycle
+  logic               lp_same;            // W_15 is unchanged: the update ends here
+  logic               lp_gp_same;         // W_14 is unchanged by W_15's new word: ends here
+  sword_t             lp_new;             // W_15's new word
+  sword_t             lp_par, lp_gp;      // W_15 and W_14 from the slots (no fill bypass)
+  logic [LW-1:0]      lp_leaf;            // the leaf's value in its slot
+  logic [LW-1:0]      lp_old;             // the leaf's old value (0: new leaf), from its slot
+  logic [LW-1:0]      lp_lo;              // the leaf's new value (leaf_lo without the fill)
 
   assign walk_on = st_walk_q && q_valid &&
                    (h_op == omu_pkg::OpUpdate || h_op == omu_pkg::OpQuery);
@@ -362,6 +382,8 @@ module omu_pe #(
     t_lo = '0;  t_ex = 1'b0;  t_idx = '0;  m_idx = '0;  m_ptr = '0;  m_dirty = 1'b0;
     need_rows = '0;  avail_rows = '0;  noop = 1'b0;  refuse = 1'b0;  leaf_lo = '0;  leaf_tags = 1'b0;
     fill_word = '0;
+    lp_tag = '0;  lp_tags = '0;  lp_up = 1'b0;  lp_max_ok = 1'b0;  lp_prune = 1'b0;  lp_ok = 1'b0;
+    lp_same = 1'b0;  lp_gp_same = 1'b0;  lp_new = '0;  lp_par = '0;  lp_gp = '0;  lp_leaf = '0;  lp_old = '0;  lp_lo = '0;
     if (walk_on) begin
       fill_word = row_word(rd_row, key_child(hk, fill_idx_q));
       wv[0]   = root_word_q;
@@ -402,6 +424,47 @@ module omu_pe #(
       need_rows  = 5'(LeafIdx - t_idx);
       // The new value of a depth-16 terminal (used only when the walk ends there).
       leaf_lo = clamp_add(wex[LeafIdx] ? wv[LeafIdx][LW-1:0] : '0, h_delta, h_cmin, h_cmax);
+      // The leaf's parent W_15 with the leaf, in the same cycle (used only when the walk ends
+      // at a depth-16 leaf; docs/pe.md, "The update, cycle by cycle"). W_15's value M is the
+      // max of its existing children (every walk up leaves its words so), so when the leaf is
+      // new, does not decrease, or was below M, the new max is max(M, new leaf): one compare
+      // after the adder instead of the walk up's tree over the children. W_15 is pruned when
+      // its 7 other children are leaves of the new leaf's value; then (and on a decrease of
+      // a leaf at M, or with a fill this cycle) the walk up takes W_15 as before.
+      // LeafParent_A checks all of it against the walk up's full computation in simulation.
+      // All of it from the slots' words (the path words without the fill bypass, which the
+      // decision with a fill does not use), so the banks' read data does not reach it.
+      lp_par  = row_word(slot_w_q[LeafIdx-1], wc[LeafIdx-1]);
+      lp_gp   = row_word(slot_w_q[LeafIdx-2], wc[LeafIdx-2]);
+      for (int unsigned b = 0; b < NB; b++) begin
+        lp_leaf = lp_leaf | ({LW{wc[LeafIdx] == 3'(b)}} & leaf_r[b*SW +: LW]);
+      end
+      lp_old  = (lp_par[16 + 2*wc[LeafIdx] +: 2] != omu_pkg::TagUnknown) ? lp_leaf : '0;
+      lp_lo   = clamp_add(lp_old, h_delta, h_cmin, h_cmax);
+      lp_tag  = leaf_tag(lp_lo, h_thres);
+      lp_tags = lp_par[31:16];
+      lp_tags[2*wc[LeafIdx] +: 2] = lp_tag;
+      lp_up   = $signed(lp_lo) > $signed(lp_par[LW-1:0]);
+      lp_new  = {lp_par[SW-1:32], lp_tags, (lp_up ? lp_lo : lp_par[LW-1:0])};
+      lp_max_ok = (lp_par[16 + 2*wc[LeafIdx] +: 2] == omu_pkg::TagUnknown) ||
+                  $signed(lp_old) < $signed(lp_par[LW-1:0]) || $signed(lp_lo) >= $signed(lp_old);
+      lp_prune = 1'b1;
+      for (int unsigned i = 0; i < NB; i++) begin
+        if (3'(i) != wc[LeafIdx] &&
+            (lp_par[16 + 2*i +: 2] == omu_pkg::TagUnknown || lp_par[16 + 2*i +: 2] == omu_pkg::TagInner ||
+             leaf_r[i*SW +: LW] != lp_lo)) begin
+          lp_prune = 1'b0;
+        end
+      end
+      lp_ok   = !fill_q && lp_max_ok && !lp_prune;
+      lp_same = (lp_tags == lp_par[31:16]) && !lp_up;
+      // W_14 unchanged (the walk up's predicted stop, pa_same, one level earlier): W_15 stays
+      // inner under a tag that says so, and its new value is not above W_14's value (the max
+      // of W_14's children; W_15's value does not decrease here). The two compares in
+      // parallel, not through the new value.
+      lp_gp_same = (lp_gp[16 + 2*wc[LeafIdx-1] +: 2] == omu_pkg::TagInner) &&
+                   !(lp_up ? ($signed(lp_lo) > $signed(lp_gp[LW-1:0]))
+                           : ($signed(lp_par[LW-1:0]) > $signed(lp_gp[LW-1:0])));
       if (h_comb) begin
         // min(H, max(L, v + D)) == v, without the adder: D = 0 and v inside [L, H], or v at
         // the bound D moves it against.
@@ -644,6 +707,7 @@ module omu_pe #(
     end
     // Word port: the leaf, a parent's new pointer, an ancestor
     pw_we = 1'b0;  pw_idx = '0;  pw_bank = '0;  pw_word = '0;
+    lf_we = 1'b0;  lf_bank = '0;  lf_lo = '0;
     // Write-back (one place for its three uses: an eviction before a read, before a new row,
     // and the flush before a readback)
 
@@ -693,13 +757,29 @@ module omu_pe #(
                 tlo_d    = t_ex ? t_lo : '0;
                 if (t_idx == LeafIdx) begin
                   // The leaf (existing or new, in a cached row or the row being filled): its
-                  // new value now.
-                  pw_we   = 1'b1;
-                  pw_idx  = LeafIdx;
-                  pw_bank = wc[LeafIdx];
-                  pw_word = {RowW'(0), 16'h0, leaf_lo};
-                  lvl_d   = LeafIdx - 4'd1;
-                  state_d = StUp;
+                  // new value now (leaf port).
+                  lf_we   = 1'b1;
+                  lf_bank = wc[LeafIdx];
+                  lf_lo   = leaf_lo;
+                  if (lp_ok) begin
+                    // And its parent W_15 (word port), unless unchanged. The update ends here
+                    // if W_15 or W_14 is unchanged; else the walk up goes on at W_14.
+                    if (!lp_same) begin
+                      pw_we   = 1'b1;
+                      pw_idx  = LeafIdx - 4'd1;
+                      pw_bank = wc[LeafIdx-1];
+                      pw_word = lp_new;
+                    end
+                    if (lp_same || lp_gp_same) begin
+                      q_pop = 1'b1;
+                    end else begin
+                      lvl_d   = LeafIdx - 4'd2;
+                      state_d = StUp;
+                    end
+                  end else begin
+                    lvl_d   = LeafIdx - 4'd1;
+                    state_d = StUp;
+                  end
                 end else begin
                   lvl_d   = t_idx;
                   state_d = StAlloc;
@@ -962,11 +1042,11 @@ module omu_pe #(
     end else if (clr_i || slot_clear) begin
       slot_v_q <= '0;
       slot_d_q <= '0;
-    end else if (pw_we || p1_we || wb_go) begin
+    end else if (pw_we || lf_we || p1_we || wb_go) begin
       for (int unsigned l = 1; l < Levels; l++) begin
         if (p1_hit[l]) slot_v_q[l] <= p1_v;
         for (int unsigned b = 0; b < NB; b++) begin
-          if (pw_hit[l] && pw_bank == 3'(b)) begin
+          if ((l == Levels - 1) ? (lf_we && lf_bank == 3'(b)) : (pw_hit[l] && pw_bank == 3'(b))) begin
             slot_d_q[l*NB + b] <= 1'b1;
           end else if (p1_hit[l]) begin
             slot_d_q[l*NB + b] <= p1_dirty[b];
@@ -979,10 +1059,15 @@ module omu_pe #(
   end
 
   always_ff @(posedge clk_i) begin
-    if (pw_we || p1_wdat) begin
+    if (pw_we || lf_we || p1_wdat) begin
       for (int unsigned l = 1; l < Levels; l++) begin
         if (p1_whit[l]) slot_row_q[l] <= p1_row;
-        if (pw_hit[l] || p1_whit[l]) begin
+        if (l == Levels - 1) begin
+          if (lf_we || p1_whit[l]) begin
+            slot_w_q[l] <= row_merge(slot_w_q[l], p1_whit[l], p1_words, lf_we, lf_bank,
+                                     {RowW'(0), 16'h0, lf_lo});
+          end
+        end else if (pw_hit[l] || p1_whit[l]) begin
           slot_w_q[l] <= row_merge(slot_w_q[l], p1_whit[l], p1_words, pw_hit[l], pw_bank, pw_word);
         end
       end
@@ -1074,6 +1159,45 @@ module omu_pe #(
       end
     end
   end
+  // LeafParent_A: W_15 after the leaf write, computed as the walk up does (the max over the
+  // existing children, the prune, the unchanged test), and W_14 with that new W_15.
+  logic               lp_chk_ok, lp_cv, lp_gv, lp_call_leaf, lp_call_eq;
+  logic [LW-1:0]      lp_clo [NB];
+  logic [LW-1:0]      lp_cmax, lp_gmax, lp_glo;
+  sword_t             lp_cnew;
+  always_comb begin
+    lp_chk_ok = 1'b1;
+    lp_cv = 1'b0;  lp_gv = 1'b0;  lp_call_leaf = 1'b1;  lp_call_eq = 1'b1;
+    lp_cmax = '0;  lp_gmax = '0;  lp_glo = '0;  lp_cnew = '0;
+    for (int unsigned i = 0; i < NB; i++) lp_clo[i] = '0;
+    if (lf_we && lp_ok) begin  // evaluated only where LeafParent_A looks
+      for (int unsigned i = 0; i < NB; i++) begin
+        lp_clo[i] = (3'(i) == wc[LeafIdx]) ? leaf_lo : leaf_r[i*SW +: LW];
+        if (lp_tags[2*i +: 2] == omu_pkg::TagUnknown || lp_tags[2*i +: 2] == omu_pkg::TagInner) lp_call_leaf = 1'b0;
+        if (lp_clo[i] != lp_clo[0]) lp_call_eq = 1'b0;
+        if (lp_tags[2*i +: 2] != omu_pkg::TagUnknown && (!lp_cv || $signed(lp_clo[i]) > $signed(lp_cmax))) begin
+          lp_cmax = lp_clo[i];
+          lp_cv = 1'b1;
+        end
+      end
+      lp_cnew = {wv[LeafIdx-1][SW-1:32], lp_tags, lp_cmax};
+      for (int unsigned i = 0; i < NB; i++) begin
+        lp_glo = (3'(i) == wc[LeafIdx-1]) ? lp_cmax : slot_w_q[LeafIdx-1][i*SW +: LW];
+        if (wv[LeafIdx-2][16 + 2*i +: 2] != omu_pkg::TagUnknown && (!lp_gv || $signed(lp_glo) > $signed(lp_gmax))) begin
+          lp_gmax = lp_glo;
+          lp_gv = 1'b1;
+        end
+      end
+      if (!lp_cv || (lp_call_leaf && lp_call_eq) || lp_cnew != lp_new ||
+          lp_same != (lp_cnew == wv[LeafIdx-1])) begin
+        lp_chk_ok = 1'b0;
+      end
+      if (!lp_same && lp_gp_same != (wv[LeafIdx-2][16 + 2*wc[LeafIdx-1] +: 2] == omu_pkg::TagInner &&
+                                     lp_gmax == wv[LeafIdx-2][LW-1:0])) begin
+        lp_chk_ok = 1'b0;
+      end
+    end
+  end
   `OMU_ASSERT(FillPtrInRange_A, fill_q |-> fill_ptr_ok)
   // Depth-16 nodes have no children: a leaf row from the banks has zero pointers and tags
   // (the leaf slot keeps their log-odds only).
@@ -1082,6 +1206,13 @@ module omu_pe #(
   // The word port writes a slot that holds a row, or the row the row port fills meanwhile.
   `OMU_ASSERT(WordIntoValidSlot_A, pw_we && !slot_clear |->
                                    pw_idx != '0 && (slot_v_q[pw_idx] || (p1_wdat && p1_v && p1_idx == pw_idx)))
+  `OMU_ASSERT(WordNotLeaf_A, pw_we |-> pw_idx != LeafIdx)
+  // The leaf port writes the leaf slot when it holds a row, or the row being filled into it.
+  `OMU_ASSERT(LeafIntoValidSlot_A, lf_we && !slot_clear |->
+                                   slot_v_q[LeafIdx] || (p1_wdat && p1_v && p1_idx == LeafIdx))
+  // The leaf's parent written with the leaf: the word, the end of the update and the level
+  // the walk up goes on at are those of the walk up's own computation over the children.
+  `OMU_ASSERT(LeafParent_A, lf_we && lp_ok |-> lp_chk_ok)
   `OMU_ASSERT(WriteBackOneSlot_A, wb_go |-> $onehot(wb_sel) && !wb_sel[0])
   // A row is read into a slot only when the slot's previous row has been written back.
   `OMU_ASSERT(FillIntoCleanSlot_A, fill_q |-> fill_slot_clean)

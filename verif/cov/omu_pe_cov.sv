@@ -47,6 +47,12 @@ module omu_pe_cov #(
   input logic                       fl_any,
   input logic                       pw_we,
   input logic [3:0]                 pw_idx,
+  input logic                       lf_we,
+  input logic                       lp_ok,
+  input logic                       lp_same,
+  input logic                       lp_gp_same,
+  input logic                       lp_prune,
+  input logic                       lp_max_ok,
   input logic                       p1_wdat,
   input logic                       p1_v,
   input logic                       wb_go,
@@ -143,7 +149,15 @@ module omu_pe_cov #(
   `OMU_COVER(C_AllocWriteBack,    alloc_evicts_dirty)
   `OMU_COVER(C_FlushWriteBack,    state_q == StWalk && q_valid && h_op == omu_pkg::OpRead && bank_we != '0)
   `OMU_COVER(C_PruneDropsDirty,   drop_dirty)
-  `OMU_COVER(C_LeafIntoFill,      walk_on && fill_q && fill_idx_q == I15 && pw_we && pw_idx == I15)
+  `OMU_COVER(C_LeafIntoFill,      walk_on && fill_q && fill_idx_q == I15 && lf_we)
+  // The leaf's parent decided with the leaf: unchanged, written and done (W_14 unchanged),
+  // written and the walk up on at W_14; and each reason to leave it to the walk up
+  `OMU_COVER(C_LeafParentSame,    lf_we && lp_ok && lp_same)
+  `OMU_COVER(C_LeafParentDone,    lf_we && lp_ok && !lp_same && lp_gp_same)
+  `OMU_COVER(C_LeafParentThenUp,  lf_we && lp_ok && !lp_same && !lp_gp_same)
+  `OMU_COVER(C_LeafParentPrune,   lf_we && !fill_q && lp_max_ok && lp_prune)
+  `OMU_COVER(C_LeafParentDecrease, lf_we && !fill_q && !lp_max_ok)
+  `OMU_COVER(C_LeafParentFill,    lf_we && fill_q)
   `OMU_COVER(C_AllocCleanSlot,    state_q == StAlloc && wb_go && bank_we == '0)
 
   // Allocator, prune stack, memory full
@@ -168,7 +182,8 @@ module omu_pe_cov #(
   `OMU_COVER(C_RspStable,         rsp_valid_o && !rsp_ready_i && !clr_i)
   `OMU_COVER(C_FillPtrInRange,    fill_q)
   `OMU_COVER(C_SlotRowUnique,     p1_wdat && p1_v)
-  `OMU_COVER(C_WordIntoFilledSlot, pw_we && fill_q && fill_idx_q == pw_idx)
+  `OMU_COVER(C_WordIntoFilledSlot, lf_we && fill_q && fill_idx_q == I15)
+  `OMU_COVER(C_LeafParentCheck,   lf_we && lp_ok)
   `OMU_COVER(C_WalkEndsOnce,      walk_on)
   `OMU_COVER(C_DescendPtrInRange, walk_on && wmiss != '0)
   `OMU_COVER(C_LeafHasNoChildren, walk_on && wreach[I15] && wex[I15])
