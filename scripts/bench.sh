@@ -16,9 +16,10 @@
 # 5. simulator speed side by side: omu-sim (checked build) and omu-sim-fast on the same inputs,
 #    the main job and the first scans of each subset (--check none);
 # 6. writes docs/performance.md and docs/perf/*.png (scripts/bench_report.py, gnuplot).
-# Not part of make test. About 1.5 hours on the project's 2-core machine the first time (the
-# workloads take ~12 minutes and are kept, the whole FR-079 workload ~45), and the omu-sim
-# builds if they are not there.
+# Not part of make test. About 45 minutes on the project's 2-core machine (2026-12-25, the
+# path-cached PE: the workloads ~4 minutes the first time, then kept; OctoMap's timing runs
+# ~14; the simulations ~23, of which the whole FR-079 workload ~7 and the first 20,000 New
+# College scans ~13; the speed comparison ~5), and the omu-sim builds if they are not there.
 #
 # Environment: OMU_DATA_DIR (default ../shared/data), BENCH_RUNS, BENCH_REGEN, and the simulated
 # subsets BENCH_SUB_FR079, BENCH_SUB_CAMPUS, BENCH_SUB_NEWCOLLEGE as "A:B EVERY" (scans A..B-1,
@@ -42,8 +43,8 @@ RES=0.2
 
 declare -A SUB=(
   [fr079]=${BENCH_SUB_FR079:-"0:66 1"}
-  [campus]=${BENCH_SUB_CAMPUS:-"0:2 8"}
-  [newcollege]=${BENCH_SUB_NEWCOLLEGE:-"0:1000 1"}
+  [campus]=${BENCH_SUB_CAMPUS:-"0:4 2"}
+  [newcollege]=${BENCH_SUB_NEWCOLLEGE:-"0:20000 1"}
 )
 # Max range of each preset's sensor (omu-scangen presets); passed to OctoMap and omu-sim.
 declare -A RANGE=([fr079]=30 [campus]=50 [newcollege]=30)
