@@ -291,12 +291,17 @@ module omu_pe #(
   logic [3:0]         pw_idx;
   logic [2:0]         pw_bank;
   sword_t             pw_word;
-  // Leaf port: the log-odds of word lf_bank of the leaf slot (the decision's leaf write), so
-  // that the word port is free for the leaf's parent in the same cycle. The word port never
-  // writes the leaf slot (WordNotLeaf_A).
+  // Leaf port: the log-odds of word lf_bank of the leaf slot (the decision's leaf write). The
+  // word port never writes the leaf slot (WordNotLeaf_A).
   logic               lf_we;
   logic [2:0]         lf_bank;
   logic [LW-1:0]      lf_lo;
+  // Parent port: W_15's new word lp_new into slot LeafIdx - 1, bank lpw_bank, in the decision
+  // cycle (a port of its own rather than the word port: the word port's enables then do not
+  // depend on the decision's compares, which Yosys's mapping measured at ~900 LUTs less per
+  // PE, docs/pe.md).
+  logic               lpw_we;
+  logic [2:0]         lpw_bank;
   logic               wb_go;
   logic [Levels-1:0]  wb_sel;
   srow_t              wb_words;
@@ -707,7 +712,7 @@ module omu_pe #(
     end
     // Word port: the leaf, a parent's new pointer, an ancestor
     pw_we = 1'b0;  pw_idx = '0;  pw_bank = '0;  pw_word = '0;
-    lf_we = 1'b0;  lf_bank = '0;  lf_lo = '0;
+    lf_we = 1'b0;  lf_bank = '0;  lf_lo = '0;  lpw_we = 1'b0;  lpw_bank = '0;
     // Write-back (one place for its three uses: an eviction before a read, before a new row,
     // and the flush before a readback)
 
@@ -762,13 +767,11 @@ module omu_pe #(
                   lf_bank = wc[LeafIdx];
                   lf_lo   = leaf_lo;
                   if (lp_ok) begin
-                    // And its parent W_15 (word port), unless unchanged. The update ends here
+                    // And its parent W_15 (parent port), unless unchanged. The update ends here
                     // if W_15 or W_14 is unchanged; else the walk up goes on at W_14.
                     if (!lp_same) begin
-                      pw_we   = 1'b1;
-                      pw_idx  = LeafIdx - 4'd1;
-                      pw_bank = wc[LeafIdx-1];
-                      pw_word = lp_new;
+                      lpw_we   = 1'b1;
+                      lpw_bank = wc[LeafIdx-1];
                     end
                     if (lp_same || lp_gp_same) begin
                       q_pop = 1'b1;
@@ -1042,11 +1045,12 @@ module omu_pe #(
     end else if (clr_i || slot_clear) begin
       slot_v_q <= '0;
       slot_d_q <= '0;
-    end else if (pw_we || lf_we || p1_we || wb_go) begin
+    end else if (pw_we || lf_we || lpw_we || p1_we || wb_go) begin
       for (int unsigned l = 1; l < Levels; l++) begin
         if (p1_hit[l]) slot_v_q[l] <= p1_v;
         for (int unsigned b = 0; b < NB; b++) begin
-          if ((l == Levels - 1) ? (lf_we && lf_bank == 3'(b)) : (pw_hit[l] && pw_bank == 3'(b))) begin
+          if ((l == Levels - 1) ? (lf_we && lf_bank == 3'(b)) :
+              ((pw_hit[l] && pw_bank == 3'(b)) || (l == Levels - 2 && lpw_we && lpw_bank == 3'(b)))) begin
             slot_d_q[l*NB + b] <= 1'b1;
           end else if (p1_hit[l]) begin
             slot_d_q[l*NB + b] <= p1_dirty[b];
@@ -1059,13 +1063,18 @@ module omu_pe #(
   end
 
   always_ff @(posedge clk_i) begin
-    if (pw_we || lf_we || p1_wdat) begin
+    if (pw_we || lf_we || lpw_we || p1_wdat) begin
       for (int unsigned l = 1; l < Levels; l++) begin
         if (p1_whit[l]) slot_row_q[l] <= p1_row;
         if (l == Levels - 1) begin
           if (lf_we || p1_whit[l]) begin
             slot_w_q[l] <= row_merge(slot_w_q[l], p1_whit[l], p1_words, lf_we, lf_bank,
                                      {RowW'(0), 16'h0, lf_lo});
+          end
+        end else if (l == Levels - 2) begin
+          if (pw_hit[l] || lpw_we || p1_whit[l]) begin
+            slot_w_q[l] <= row_merge(slot_w_q[l], p1_whit[l], p1_words, pw_hit[l] || lpw_we,
+                                     lpw_we ? lpw_bank : pw_bank, lpw_we ? lp_new : pw_word);
           end
         end else if (pw_hit[l] || p1_whit[l]) begin
           slot_w_q[l] <= row_merge(slot_w_q[l], p1_whit[l], p1_words, pw_hit[l], pw_bank, pw_word);
@@ -1207,6 +1216,9 @@ module omu_pe #(
   `OMU_ASSERT(WordIntoValidSlot_A, pw_we && !slot_clear |->
                                    pw_idx != '0 && (slot_v_q[pw_idx] || (p1_wdat && p1_v && p1_idx == pw_idx)))
   `OMU_ASSERT(WordNotLeaf_A, pw_we |-> pw_idx != LeafIdx)
+  // The parent port writes W_15 into the slot of depth-15 nodes, which holds a row, in a cycle
+  // without a word-port write.
+  `OMU_ASSERT(ParentIntoValidSlot_A, lpw_we && !slot_clear |-> slot_v_q[LeafIdx-1] && !pw_we)
   // The leaf port writes the leaf slot when it holds a row, or the row being filled into it.
   `OMU_ASSERT(LeafIntoValidSlot_A, lf_we && !slot_clear |->
                                    slot_v_q[LeafIdx] || (p1_wdat && p1_v && p1_idx == LeafIdx))

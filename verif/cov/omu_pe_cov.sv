@@ -45,9 +45,8 @@ module omu_pe_cov #(
   input logic                       fill_d,
   input logic [7:0]                 bank_we,
   input logic                       fl_any,
-  input logic                       pw_we,
-  input logic [3:0]                 pw_idx,
   input logic                       lf_we,
+  input logic                       lpw_we,
   input logic                       lp_ok,
   input logic                       lp_same,
   input logic                       lp_gp_same,
@@ -184,6 +183,7 @@ module omu_pe_cov #(
   `OMU_COVER(C_SlotRowUnique,     p1_wdat && p1_v)
   `OMU_COVER(C_WordIntoFilledSlot, lf_we && fill_q && fill_idx_q == I15)
   `OMU_COVER(C_LeafParentCheck,   lf_we && lp_ok)
+  `OMU_COVER(C_ParentIntoValidSlot, lpw_we)
   `OMU_COVER(C_WalkEndsOnce,      walk_on)
   `OMU_COVER(C_DescendPtrInRange, walk_on && wmiss != '0)
   `OMU_COVER(C_LeafHasNoChildren, walk_on && wreach[I15] && wex[I15])
