@@ -47,10 +47,11 @@ SYNTH_TOPS ?= omu_sram_1rw:mem,generic omu_fifo:mem,generic omu_fp_add:depth \
               omu_ray_caster:mem omu_regs:mem,depth omu_prune_stack:mem,generic \
               omu_pe:mem,depth omu_top:mem,generic,xilinx
 # Reduced-memory FPGA configuration: 8 PEs x (8 banks 2048x64 + stack 2048x11) = 264 BRAM36.
-# Checked against an XC7K325T: with the path-cached PEs the design needs more LUTs than an
-# XC7A200T has (docs/synthesis.md, "FPGA").
+# Checked against an XC7K410T: with the path-cached PEs the design needs more LUTs than an
+# XC7A200T has, and with the leaf's parent in the PE's decision cycle (2026-12-25) 0.7 % more
+# than an XC7K325T has, by Yosys's mapping (docs/synthesis.md, "FPGA").
 SYNTH_XILINX_PARAMS ?= Rows=2048
-SYNTH_XILINX_PART ?= xc7k325t
+SYNTH_XILINX_PART ?= xc7k410t
 # make export-filelist: FILELIST_FORMAT f | tcl-vivado | yosys; FILELIST_SRAM model | xpm |
 # asic | blackbox (what sits behind omu_sram_1rw); written to FILELIST_OUT; FILELIST_ARGS
 # adds options of scripts/export_filelist.py (--relative, --macro-model, --top T, --define D).

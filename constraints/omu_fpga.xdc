@@ -3,7 +3,7 @@
 #
 # omu_fpga.xdc: Vivado constraints of omu_top in the reduced-memory FPGA configuration
 # (Rows = 2048: 8 PEs x (8 banks 2048x64 + prune stack 2048x11) = 264 RAMB36E1, 59 % of an
-# XC7K325T; its 186 k LUTs (Yosys's mapping) fit an XC7K325T, not an XC7A200T;
+# XC7K325T; its 205 k LUTs (Yosys's mapping) fit an XC7K410T, 0.7 % more than an XC7K325T has;
 # docs/synthesis.md "Xilinx flow"). The numbers are
 # ASSUMPTIONS, written down here and in docs/integration.md ("Timing constraints").
 #

@@ -283,6 +283,8 @@ def section_intro(c):
         "Workloads: virtual scans of the published final maps of the paper's three environments "
         "(see [Workloads](#workloads): they are *not* the paper's scan graphs, which are not available).\n"
     )
+    if a.note:
+        L.append(a.note + "\n")
     L.append(
         f"Accelerator: `omu_top` RTL verilated (`{c.sim_exe}`, built with `-DOMU_SIM_ROWS` rows per bank), driven over AXI4-Lite, **ray semantics** "
         f"(OctoMap `insertRay` per point), resolution **0.2 m**, **8 PEs** (first-level octant partition), "
@@ -642,6 +644,7 @@ def main():
     ap.add_argument("--wall", type=float, default=0)
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--commit", default="", help="the commit the bench was built from (default: git describe now)")
+    ap.add_argument("--note", default="", help="a sentence for the report's opening (e.g. what was re-run after the bench)")
     a = ap.parse_args()
 
     paper = paper_tables(a.paper)

@@ -37,7 +37,7 @@
 #              (virtual memory limit per run, 8192: the generic flow of omu_top with the PEs'
 #              path caches needs more than 4096 when it flattens), SYNTH_JOBS (Yosys runs in parallel,
 #              default nproc), SYNTH_XILINX_PARAMS ("Rows=2048": chparam of the top in the
-#              xilinx flow, NAME=VALUE,...), SYNTH_XILINX_PART (xc7k325t; "" = no fit check),
+#              xilinx flow, NAME=VALUE,...), SYNTH_XILINX_PART (xc7k410t; "" = no fit check),
 #              MAX_FLOP_MEM_ROWS (256).
 # The limits turn a memory that fell into flip-flops (minutes, GBs) into a quick failure.
 set -u -o pipefail
@@ -52,7 +52,7 @@ SYNTH_MEM_MB=${SYNTH_MEM_MB:-8192}
 SYNTH_FLOWS=${SYNTH_FLOWS:-"mem generic"}
 SYNTH_JOBS=${SYNTH_JOBS:-$(nproc 2>/dev/null || echo 1)}
 SYNTH_XILINX_PARAMS=${SYNTH_XILINX_PARAMS-"Rows=2048"}
-SYNTH_XILINX_PART=${SYNTH_XILINX_PART-xc7k325t}
+SYNTH_XILINX_PART=${SYNTH_XILINX_PART-xc7k410t}
 # A $mem with this many rows or more outside omu_sram_1rw would become that many flip-flops
 # in the generic flow (minutes, GBs): refuse it before memory_map. All memories of OMU sit
 # behind the wrapper (docs/style.md, practice 8); small register arrays stay below this.

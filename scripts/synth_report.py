@@ -824,7 +824,7 @@ def fmt_cpu(r):
 def xilinx_line(n):
     fit = n.get("fit_percent", {})
     fits = "; ".join("%s: LUT %s%%, BRAM %s%%, DSP %s%%" % (p, f["luts"], f["bram36"], f["dsps"])
-                     for p, f in fit.items() if p in ("xc7a200t", "xc7k325t"))
+                     for p, f in fit.items() if p in ("xc7a200t", "xc7k325t", "xc7k410t"))
     return ("LUT %d + LUTRAM %d, FF %d, BRAM36 %s (RAMB36E1 %d + RAMB18E1 %d), DSP48E1 %d, "
             "CARRY4 %d (%s)" % (n["luts"], n["lutram_luts"], n["ffs"], fmt_num(n["bram36"]),
                                 n["ramb36"], n["ramb18"], n["dsps"], n["carry4"], fits))
