@@ -280,7 +280,8 @@ module omu_pe #(
                                            // and tag flip-flops are removed
   // Row port: a whole row into slot p1_idx (a fill or a new row; p1_wdat) or a change of its
   // valid and dirty bits only (an invalidation). Word port: one word into slot pw_idx, bank
-  // pw_bank, marked dirty; on its word it wins over the row port. Write-back: the dirty words
+  // pw_bank, marked dirty; on its word it wins over the row port (so do the leaf and parent
+  // ports below, which write the leaf slot and slot 14 only). Write-back: the dirty words
   // of the slot wb_sel (one-hot) go to the banks and the slot is clean (the row port wins).
   logic               p1_we, p1_wdat, p1_v;
   logic [3:0]         p1_idx;
@@ -710,7 +711,8 @@ module omu_pe #(
     if (fill_q) begin
       p1_we = 1'b1;  p1_wdat = 1'b1;  p1_v = 1'b1;  p1_idx = fill_idx_q;  p1_row = fill_row_q;
     end
-    // Word port: the leaf, a parent's new pointer, an ancestor
+    // Word port: a parent's new pointer (StAlloc), an ancestor (StUp); leaf port: the leaf,
+    // parent port: W_15 (both StWalk)
     pw_we = 1'b0;  pw_idx = '0;  pw_bank = '0;  pw_word = '0;
     lf_we = 1'b0;  lf_bank = '0;  lf_lo = '0;  lpw_we = 1'b0;  lpw_bank = '0;
     // Write-back (one place for its three uses: an eviction before a read, before a new row,
